@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The test suite: builds Release (scripts/setup.sh) and runs every test with
+# CTest, then builds with -fsanitize=address,undefined into build-sanitize/
+# and runs the tests again there (the slow end-to-end case excluded: it is
+# covered by the Release run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+scripts/setup.sh
+ctest --test-dir build --output-on-failure -j2
+
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
+cmake --build build-sanitize -j"$(nproc)" --target eisph_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j2 -LE slow

@@ -1,0 +1,49 @@
+// eisph: Eulerian incompressible SPH for internal flows.
+//   eisph run CASE.toml [--out DIR] [--set KEY=VALUE]...
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/run_case.hpp"
+#include "case/case_reader.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"eisph: Eulerian incompressible SPH solver for internal flows"};
+  app.set_version_flag("--version", std::string("eisph ") + EISPH_VERSION);
+  app.require_subcommand(1);
+
+  std::string case_file, out_dir;
+  std::vector<std::string> overrides;
+  auto* run = app.add_subcommand("run", "run a case to steady state or its end time");
+  run->add_option("case", case_file, "case file (TOML)")->required();
+  run->add_option("--out,-o", out_dir, "output directory (default: out/<case name>)");
+  run->add_option("--set,-s", overrides, "override a case-file key, e.g. --set fluid.nu=0.0025")
+      ->take_all()
+      ->allow_extra_args(false);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
+  }
+
+  eisph::CaseConfig config;
+  try {
+    config = eisph::read_case(case_file, overrides);
+  } catch (const eisph::CaseError& e) {
+    std::fprintf(stderr, "eisph: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / config.name : std::filesystem::path(out_dir);
+    return eisph::run_case(config, out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "eisph: error: %s\n", e.what());
+    return 1;
+  }
+}

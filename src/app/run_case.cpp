@@ -1,0 +1,277 @@
+#include "app/run_case.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "app/progress.hpp"
+#include "io/snapshot.hpp"
+#include "io/text_output.hpp"
+#include "operators/mls_interpolation.hpp"
+#include "solver/eisph_solver.hpp"
+
+namespace eisph {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::atomic<int> stop_signal{0};
+extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
+
+const char* to_string(ProjectionScheme s) { return s == ProjectionScheme::incremental ? "incremental" : "nonincremental"; }
+const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
+const char* to_string(PressureSolver s) {
+  switch (s) {
+    case PressureSolver::direct: return "direct";
+    case PressureSolver::bicgstab: return "bicgstab";
+    case PressureSolver::cg: return "cg";
+  }
+  return "?";
+}
+
+// A straight line of sample points and its interpolation matrix (built once).
+struct LineProbe {
+  std::string name;
+  std::vector<SamplePoint> points;
+  SparseMatrix interpolation;
+
+  LineProfile sample(const FlowState& s) const {
+    const auto to_std = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+    LineProfile profile;
+    for (const auto& pt : points) {
+      profile.x.push_back(pt.x);
+      profile.y.push_back(pt.y);
+    }
+    profile.u = to_std(interpolation * s.u);
+    profile.v = to_std(interpolation * s.v);
+    profile.p = to_std(interpolation * s.p);
+    return profile;
+  }
+};
+
+LineProbe make_line(const EisphSolver& solver, std::string name, SamplePoint from, SamplePoint to, int count) {
+  LineProbe probe{std::move(name), {}, {}};
+  for (int k = 0; k < count; ++k) {
+    const double s = static_cast<double>(k) / (count - 1);
+    probe.points.push_back({from.x + s * (to.x - from.x), from.y + s * (to.y - from.y)});
+  }
+  probe.interpolation = build_mls_interpolation(solver.particles(), solver.kernel(), probe.points);
+  return probe;
+}
+
+// Everything the run keeps for its summary.
+struct RunRecord {
+  std::string status = "running";
+  bool steady = false;
+  long steady_step = -1;
+  double steady_time = -1, last_residual = -1;
+  long poisson_iterations_total = 0;
+  int poisson_iterations_max = 0;
+  double poisson_residual_max = 0, incompatible_max = 0;
+};
+
+class CaseRun {
+ public:
+  CaseRun(const CaseConfig& config, fs::path out)
+      : config_(config),
+        out_(std::move(out)),
+        solver_(config),
+        snapshots_(out_ / "fields", config.name),
+        kinds_(solver_.particles().size()) {
+    const auto& particles = solver_.particles();
+    std::transform(particles.kind.begin(), particles.kind.end(), kinds_.begin(),
+                   [](ParticleKind k) { return static_cast<int>(k); });
+    const double L = config.cavity.length;
+    const int n = config.output.profile_points;
+    probes_.push_back(make_line(solver_, "vertical_centerline", {L / 2, 0}, {L / 2, L}, n));
+    probes_.push_back(make_line(solver_, "horizontal_centerline", {0, L / 2}, {L, L / 2}, n));
+  }
+
+  int run() {
+    const auto& c = config_;
+    ProgressReporter progress;
+    progress.message(fmt::format("eisph {}: case '{}' from {}", EISPH_VERSION, c.name, c.file.string()));
+    const auto& particles = solver_.particles();
+    progress.message(fmt::format(
+        "  particles: {} ({} fluid, {} boundary, {} dummy), {} neighbour pairs; dt = {:.4e} s; set-up {:.2f} s "
+        "(pressure solver '{}' {:.2f} s)",
+        particles.size(), particles.count(ParticleKind::fluid), particles.count(ParticleKind::boundary),
+        particles.count(ParticleKind::dummy), solver_.neighbour_pairs(), solver_.dt(), solver_.setup_seconds(),
+        to_string(c.solver.pressure_solver), solver_.poisson_setup_seconds()));
+    progress.message(fmt::format("  projection {}, dummy velocity rule {}, writing to {}", to_string(c.solver.projection),
+                                 to_string(c.solver.dummy_velocity), out_.string()));
+
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    write_snapshot(solver_.state());
+    double next_snapshot = c.output.snapshot_interval;
+    FlowState last_good = solver_.state();
+    const double blowup_speed = c.output.blowup_factor * solver_.reference_velocity();
+    int status = run_ok;
+    StepReport report;
+    report.end_time = c.time.end;
+    report.steady_tolerance = c.time.steady_tolerance;
+    // Stop when the next step would pass the end time by more than half a step.
+    while (solver_.state().time + 0.5 * solver_.dt() < c.time.end) {
+      last_good = solver_.state();
+      const StepResult r = solver_.step();
+      const FlowState& s = solver_.state();
+      report.step = s.step;
+      report.time = s.time;
+      report.dt = solver_.dt();
+      report.steady_residual = r.steady_residual;
+      report.pressure_iterations = r.poisson.iterations;
+      report.pressure_residual = r.poisson.residual;
+      record(r);
+      if (!std::isfinite(r.max_speed) || !std::isfinite(r.steady_residual) || r.max_speed > blowup_speed) {
+        progress.log_line(report);
+        progress.message(fmt::format(
+            "eisph: the run blew up at step {} (t = {:.6g} s): max fluid speed {:.4g} m/s (limit {:.4g} = "
+            "output.blowup_factor x U_ref). Wrote the last good state (step {}) to {}. Try a smaller time.courant.",
+            s.step, s.time, r.max_speed, blowup_speed, last_good.step, (out_ / "fields").string()));
+        record_.status = "diverged";
+        write_snapshot(last_good);
+        status = run_diverged;
+        break;
+      }
+      const bool steady = c.time.steady_tolerance > 0 && r.steady_residual < c.time.steady_tolerance;
+      if (steady) {
+        record_.steady = true;
+        record_.steady_step = s.step;
+        record_.steady_time = s.time;
+        record_.status = "steady";
+      }
+      if (s.step % c.output.log_every == 0 || steady) progress.log_line(report);
+      progress.update_bar(report);
+      if (s.time >= next_snapshot - 1e-9 * c.time.end) {
+        write_snapshot(s);
+        next_snapshot += c.output.snapshot_interval;
+      }
+      if (steady) break;
+      if (stop_signal != 0) {
+        progress.log_line(report);
+        progress.message(fmt::format("eisph: stopped by signal {} at step {}; writing the outputs", stop_signal.load(), s.step));
+        record_.status = "interrupted";
+        status = run_interrupted;
+        break;
+      }
+    }
+    if (record_.status == "running") record_.status = "end_time";
+    progress.finish();
+    const FlowState& final_state = status == run_diverged ? last_good : solver_.state();
+    if (status != run_diverged) write_snapshot(final_state);
+    write_profiles(final_state);
+    const double wall = progress.elapsed_seconds();
+    write_summary(final_state, wall);
+    progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
+                                 record_.status, final_state.step, final_state.time, wall,
+                                 1e3 * solver_.phase_times().total() / static_cast<double>(std::max(1L, solver_.state().step)),
+                                 out_.string()));
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    return status;
+  }
+
+ private:
+  void record(const StepResult& r) {
+    record_.last_residual = r.steady_residual;
+    record_.poisson_iterations_total += r.poisson.iterations;
+    record_.poisson_iterations_max = std::max(record_.poisson_iterations_max, r.poisson.iterations);
+    record_.poisson_residual_max = std::max(record_.poisson_residual_max, r.poisson.residual);
+    record_.incompatible_max = std::max(record_.incompatible_max, r.poisson.incompatible);
+  }
+
+  void write_snapshot(const FlowState& s) {
+    const auto& particles = solver_.particles();
+    if (snapshots_.count() > 0 && s.step == last_snapshot_step_) return;
+    snapshots_.write(s.time, {particles.x, particles.y, {s.u.data(), static_cast<std::size_t>(s.u.size())},
+                              {s.v.data(), static_cast<std::size_t>(s.v.size())},
+                              {s.p.data(), static_cast<std::size_t>(s.p.size())}, particles.volume, kinds_});
+    last_snapshot_step_ = s.step;
+  }
+
+  void write_profiles(const FlowState& s) const {
+    for (const auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + ".csv"), probe.sample(s));
+  }
+
+  void write_summary(const FlowState& s, double wall_seconds) const {
+    const auto& particles = solver_.particles();
+    const auto& times = solver_.phase_times();
+    const double steps = static_cast<double>(std::max(1L, solver_.state().step));
+    const auto count = [&](ParticleKind k) { return particles.count(k); };
+    json summary = {
+        {"case", config_.name},
+        {"case_file", config_.file.string()},
+        {"eisph_version", EISPH_VERSION},
+        {"status", record_.status},
+        {"particles",
+         {{"fluid", count(ParticleKind::fluid)},
+          {"boundary", count(ParticleKind::boundary)},
+          {"dummy", count(ParticleKind::dummy)},
+          {"total", particles.size()}}},
+        {"neighbour_pairs", solver_.neighbour_pairs()},
+        {"dt", solver_.dt()},
+        {"steps", s.step},
+        {"simulated_time", s.time},
+        {"steady", record_.steady},
+        {"steady_step", record_.steady_step},
+        {"steady_time", record_.steady_time},
+        {"steady_residual", record_.last_residual},
+        {"steady_tolerance", config_.time.steady_tolerance},
+        {"wall_seconds", wall_seconds},
+        {"setup_seconds", solver_.setup_seconds()},
+        {"seconds_per_step", times.total() / steps},
+        {"seconds_per_step_by_phase",
+         {{"predictor", times.predictor / steps},
+          {"poisson_rhs", times.poisson_rhs / steps},
+          {"poisson_solve", times.poisson_solve / steps},
+          {"projection", times.projection / steps}}},
+        {"particle_steps_per_second", static_cast<double>(particles.size()) * steps / std::max(1e-12, times.total())},
+        {"pressure_solver",
+         {{"kind", to_string(config_.solver.pressure_solver)},
+          {"unknowns", solver_.pressure_unknowns()},
+          {"setup_seconds", solver_.poisson_setup_seconds()},
+          {"iterations_mean", static_cast<double>(record_.poisson_iterations_total) / steps},
+          {"iterations_max", record_.poisson_iterations_max},
+          {"residual_max", record_.poisson_residual_max},
+          {"incompatible_source_max", record_.incompatible_max},
+          {"null_space", "closed domain: p fixed by zero mean over fluid particles; incompatible part of the source removed"}}},
+        {"scheme",
+         {{"projection", to_string(config_.solver.projection)},
+          {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
+          {"courant", config_.time.courant},
+          {"h_over_dx", config_.kernel.h_over_dx},
+          {"eta_over_h", config_.kernel.eta_over_h}}},
+        {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},
+        {"peak_memory_mib", peak_memory_mib()},
+    };
+    write_json(out_ / "summary.json", summary);
+  }
+
+  const CaseConfig& config_;
+  fs::path out_;
+  EisphSolver solver_;
+  SnapshotSeries snapshots_;
+  std::vector<int> kinds_;
+  std::vector<LineProbe> probes_;
+  RunRecord record_;
+  long last_snapshot_step_ = -1;
+};
+
+}  // namespace
+
+int run_case(const CaseConfig& config, const std::filesystem::path& out_dir) {
+  CaseRun run(config, out_dir);
+  return run.run();
+}
+
+}  // namespace eisph

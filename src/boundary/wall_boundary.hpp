@@ -1,0 +1,47 @@
+// Solid walls: boundary particles on the wall hold the wall velocity; dummy
+// particles outside it take velocity and pressure from the boundary particle
+// they are linked to.
+//   pressure:  p_dummy = p_link                      (paper)
+//   velocity:  copy    u_dummy = u_wall(link)         (paper; first order)
+//              mirror  u_dummy = 2 u_wall(link) - u(x_m),  x_m = 2 x_link - x_dummy
+// The pressure of the Poisson equation lives on the fluid and boundary
+// particles ("unknowns"); P maps it to all particles (dummies copy).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "case/case_config.hpp"
+#include "operators/sph_operators.hpp"
+#include "particles/particle_set.hpp"
+
+namespace eisph {
+
+class WallBoundary {
+ public:
+  WallBoundary(const ParticleSet& particles, DummyVelocityRule rule);
+
+  // Particle index of each pressure unknown, and the unknown of each particle (-1: dummy).
+  const std::vector<int>& unknown_particles() const { return unknown_particle_; }
+  const std::vector<int>& unknown_of_particle() const { return unknown_of_; }
+  // P (particles x unknowns): p = P p_unknowns.
+  const SparseMatrix& pressure_prolongation() const { return prolongation_; }
+  // S (unknowns x particles): the rows of the unknowns.
+  const SparseMatrix& unknown_rows() const { return restriction_; }
+
+  // Boundary particles get the wall velocity, then dummies their rule's value.
+  void apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+
+  DummyVelocityRule rule() const { return rule_; }
+
+ private:
+  DummyVelocityRule rule_;
+  std::vector<int> boundary_;  // boundary particle indices
+  std::vector<double> wall_u_, wall_v_;
+  std::vector<int> dummy_, dummy_link_, dummy_mirror_;  // mirror: particle at x_m
+  std::vector<int> unknown_particle_, unknown_of_;
+  SparseMatrix prolongation_, restriction_;
+};
+
+}  // namespace eisph

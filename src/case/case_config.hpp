@@ -1,0 +1,89 @@
+// The validated contents of a case file: plain data, SI units.
+// Defaults live here and only here; the case reader (case_reader.hpp) fills
+// these structs from TOML and checks every value against its allowed range.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace eisph {
+
+// How the dummy particles get their velocity from the boundary particle they
+// are linked to.
+enum class DummyVelocityRule {
+  copy,    // u_dummy = u_wall (the paper's rule; first order at walls)
+  mirror,  // u_dummy = 2 u_wall - u(mirror point), the mirror point being
+           // 2 x_link - x_dummy (second order at flat walls); default
+};
+
+// Fractional-step variant.
+enum class ProjectionScheme {
+  nonincremental,  // the paper's: lap p = rho/dt div u*, u* without grad p
+  incremental,     // pressure increment: u* carries -grad p^n, lap dp = rho/dt div u*
+};
+
+// Linear solver for the pressure Poisson equation.
+enum class PressureSolver {
+  direct,    // sparse LU factorisation built once, reused every step (default)
+  bicgstab,  // BiCGSTAB with an incomplete-LU preconditioner built once
+  cg,        // conjugate gradient with a diagonal preconditioner (the paper's)
+};
+
+// Which wall owns the two particles at the lid corners (0,L) and (L,L).
+enum class LidCorners {
+  wall,  // corner particles are at rest with the side walls (default)
+  lid,   // corner particles move with the lid
+};
+
+struct CaseConfig {
+  std::filesystem::path file;  // the case file it came from
+  std::string name;            // [case] name; defaults to the file's stem
+
+  // [cavity]: the shear-driven cavity (cases.md, section 1)
+  struct Cavity {
+    double length = 1.0;        // side L (m), > 0
+    int n = 60;                 // particles per side: dx = L/n, >= 4
+    double lid_velocity = 1.0;  // u of the lid (m/s), != 0
+    int dummy_layers = 4;       // layers of dummies outside each wall, >= 3 (support is 3 dx)
+    LidCorners lid_corners = LidCorners::wall;
+  } cavity;
+
+  // [fluid]
+  struct Fluid {
+    double rho = 1.0;   // density (kg/m^3), > 0
+    double nu = 0.01;   // kinematic viscosity (m^2/s), > 0
+  } fluid;
+
+  // [kernel]
+  struct Kernel {
+    double h_over_dx = 1.2;   // smoothing length h / dx, in [1, 2]
+    double eta_over_h = 0.1;  // eta / h in the Morris and Cummins-Rudman terms, in (0, 1]
+  } kernel;
+
+  // [time]
+  struct Time {
+    double courant = 0.2;            // C_t in dt = C_t min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
+    double end = 200.0;              // end time (s): upper bound on the run, > 0
+    double steady_tolerance = 1e-5;  // steady when max|du| L/(dt U^2) < this, > 0
+                                     // (0 disables the steady stop)
+  } time;
+
+  // [solver]
+  struct Solver {
+    ProjectionScheme projection = ProjectionScheme::nonincremental;
+    DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
+    PressureSolver pressure_solver = PressureSolver::direct;
+    double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
+    int max_iterations = 5000;  // for iterative solvers, >= 1
+  } solver;
+
+  // [output]
+  struct Output {
+    int log_every = 200;              // steps between log lines, >= 1
+    double snapshot_interval = 5.0;   // simulated seconds between VTK snapshots, > 0
+    int profile_points = 201;         // samples on each centreline profile, >= 101
+    double blowup_factor = 20.0;      // stop when max|u| > this * U_ref, > 1
+  } output;
+};
+
+}  // namespace eisph

@@ -1,0 +1,137 @@
+#include "linalg/poisson_solver.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseLU>
+
+namespace eisph {
+
+using Matrix = PoissonSolver::Matrix;
+
+class PoissonSolverBackend {
+ public:
+  virtual ~PoissonSolverBackend() = default;
+  virtual int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) = 0;  // returns iterations
+};
+
+namespace {
+
+// Row k of A replaced by e_k: nonsingular when A has a one-dimensional null space.
+Matrix pin_row(const Matrix& A, int k) {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> rows = A;
+  rows.row(k) *= 0.0;
+  rows.coeffRef(k, k) = 1.0;
+  rows.prune(0.0);
+  return Matrix(rows);
+}
+
+using SparseLu = Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>>;
+
+class DirectBackend final : public PoissonSolverBackend {
+ public:
+  explicit DirectBackend(const Matrix& A) {
+    lu_.compute(A);
+    if (lu_.info() != Eigen::Success)
+      throw std::runtime_error("pressure solver: sparse LU factorisation failed: " + lu_.lastErrorMessage());
+  }
+  int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override {
+    q = lu_.solve(b);
+    return 0;
+  }
+
+ private:
+  SparseLu lu_;
+};
+
+template <class Krylov>
+class KrylovBackend final : public PoissonSolverBackend {
+ public:
+  KrylovBackend(const Matrix& A, const CaseConfig::Solver& s, double sign) : sign_(sign) {
+    krylov_.setTolerance(s.tolerance);
+    krylov_.setMaxIterations(s.max_iterations);
+    krylov_.compute(sign * A);
+    if (krylov_.info() != Eigen::Success) throw std::runtime_error("pressure solver: preconditioner setup failed");
+  }
+  int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override {
+    q = krylov_.solveWithGuess(sign_ * b, q);
+    return static_cast<int>(krylov_.iterations());
+  }
+
+ private:
+  double sign_;  // CG wants the positive form -A
+  Krylov krylov_;
+};
+
+using Bicgstab = Eigen::BiCGSTAB<Matrix, Eigen::IncompleteLUT<double>>;
+using Cg = Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper>;
+
+// y with A^T y = 0 and y_k = 1: (A^T with row k pinned) y = e_k. The pinned
+// row's equation holds by itself because the columns of A sum to zero.
+Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
+  SparseLu lu;
+  lu.compute(pin_row(A.transpose(), k));
+  if (lu.info() != Eigen::Success)
+    throw std::runtime_error("pressure solver: cannot factorise A^T for its null vector: " + lu.lastErrorMessage());
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
+  e[k] = 1.0;
+  return lu.solve(e);
+}
+
+}  // namespace
+
+PoissonSolver::PoissonSolver(Matrix A, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights)
+    : A_(std::move(A)), mean_weights_(std::move(mean_weights)) {
+  const auto start = std::chrono::steady_clock::now();
+  if (A_.rows() != A_.cols() || A_.rows() == 0) throw std::invalid_argument("pressure solver: A must be square");
+  const bool is_cg = settings.pressure_solver == PressureSolver::cg;
+  Matrix system = A_;
+  if (singular()) {
+    if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
+    mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
+    left_null_ = left_null_vector(A_, pinned_);
+    left_null_ /= left_null_.sum();  // y.1 = 1
+    // CG keeps the singular (semi-definite) matrix: pinning would break its symmetry.
+    row_pinned_ = !is_cg;
+    if (row_pinned_) system = pin_row(A_, pinned_);
+  }
+  switch (settings.pressure_solver) {
+    case PressureSolver::direct: impl_ = std::make_unique<DirectBackend>(system); break;
+    case PressureSolver::bicgstab: impl_ = std::make_unique<KrylovBackend<Bicgstab>>(system, settings, 1.0); break;
+    case PressureSolver::cg: impl_ = std::make_unique<KrylovBackend<Cg>>(system, settings, -1.0); break;
+  }
+  setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+PoissonSolver::~PoissonSolver() = default;
+PoissonSolver::PoissonSolver(PoissonSolver&&) noexcept = default;
+PoissonSolver& PoissonSolver::operator=(PoissonSolver&&) noexcept = default;
+
+PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
+  PoissonSolveStats stats;
+  const double b_norm = b.norm();
+  if (q.size() != b.size()) q = Eigen::VectorXd::Zero(b.size());
+  if (b_norm == 0.0) {
+    q.setZero();
+    return stats;
+  }
+  if (singular()) {
+    const double incompatible = left_null_.dot(b);  // y.b with y.1 = 1
+    b.array() -= incompatible;
+    stats.incompatible = std::abs(incompatible) * std::sqrt(static_cast<double>(b.size())) / b_norm;
+    const double kept = b[pinned_];
+    if (row_pinned_) b[pinned_] = 0.0;
+    stats.iterations = impl_->solve(b, q);
+    b[pinned_] = kept;
+    q.array() -= mean_weights_.dot(q);
+  } else {
+    stats.iterations = impl_->solve(b, q);
+  }
+  stats.residual = (A_ * q - b).norm() / b.norm();
+  if (!q.allFinite()) throw std::runtime_error("pressure solver: non-finite solution");
+  return stats;
+}
+
+}  // namespace eisph

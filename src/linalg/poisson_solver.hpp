@@ -1,0 +1,65 @@
+// The pressure Poisson solve A q = b with a matrix fixed for the whole run.
+//
+// A (the SPH Laplacian with the dummy couplings folded in) is not symmetric:
+// a boundary particle's row sees its dummies, whose pressure is its own, but
+// no row sees a dummy's coupling back. So the default solvers are for
+// general matrices:
+//   direct    sparse LU (Eigen::SparseLU, COLAMD ordering), factorised once;
+//   bicgstab  BiCGSTAB with an incomplete LU (ILUT) built once;
+//   cg        the paper's conjugate gradient (diagonal preconditioner) on -A.
+//             CG assumes symmetry; on this matrix it is offered for
+//             reproduction only and its iteration counts say how it copes.
+//
+// Closed domains (no pressure outlet): A 1 = 0, so p is fixed only up to a
+// constant, and b has a part no pressure can balance (the discrete net flux
+// through the walls). Both are handled explicitly:
+//   1. the left null vector y (A^T y = 0) is computed once; each right-hand
+//      side loses its incompatible part, b <- b - (y.b / y.1) 1;
+//   2. the constant is fixed by zero mean of q over the "mean weights"
+//      (fluid particles, volume-weighted); direct and bicgstab solve with one
+//      row pinned (q_k = 0), exact for a compatible b, then shift the mean.
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "case/case_config.hpp"
+
+namespace eisph {
+
+struct PoissonSolveStats {
+  int iterations = 0;       // 0 for the direct solver
+  double residual = 0;      // |A q - b| / |b| after the solve (compatible b)
+  double incompatible = 0;  // |removed part of b| / |b| (closed domains)
+};
+
+class PoissonSolverBackend;
+
+class PoissonSolver {
+ public:
+  using Matrix = Eigen::SparseMatrix<double>;  // column-major, as Eigen's factorisations want
+  // mean_weights: empty when A is nonsingular (a pressure boundary exists);
+  // otherwise the weights of the zero-mean condition (sum to 1).
+  PoissonSolver(Matrix A, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights);
+  ~PoissonSolver();
+  PoissonSolver(PoissonSolver&&) noexcept;
+  PoissonSolver& operator=(PoissonSolver&&) noexcept;
+
+  // q: initial guess in (iterative solvers), solution out.
+  PoissonSolveStats solve(Eigen::VectorXd b, Eigen::VectorXd& q);
+
+  double setup_seconds() const { return setup_seconds_; }
+  bool singular() const { return mean_weights_.size() > 0; }
+
+ private:
+  Matrix A_;
+  Eigen::VectorXd mean_weights_, left_null_;
+  int pinned_ = -1;         // the unknown whose row is pinned (singular A)
+  bool row_pinned_ = false;  // the backend solves with that row replaced by q_k = 0
+  std::unique_ptr<PoissonSolverBackend> impl_;
+  double setup_seconds_ = 0;
+};
+
+}  // namespace eisph

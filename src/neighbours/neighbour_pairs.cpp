@@ -1,0 +1,74 @@
+#include "neighbours/neighbour_pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace eisph {
+
+NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticKernel& kernel) {
+  const std::size_t n = particles.size();
+  NeighbourPairs pairs;
+  pairs.offset.assign(n + 1, 0);
+  if (n == 0) return pairs;
+
+  const double radius = kernel.support_radius();
+  const auto [xmin, xmax] = std::minmax_element(particles.x.begin(), particles.x.end());
+  const auto [ymin, ymax] = std::minmax_element(particles.y.begin(), particles.y.end());
+  const double x0 = *xmin, y0 = *ymin;
+  const auto cells_along = [&](double extent) {
+    return static_cast<long>(std::floor(extent / radius)) + 1;
+  };
+  const long ncx = cells_along(*xmax - x0), ncy = cells_along(*ymax - y0);
+  const auto cell_of = [&](double px, double py) {
+    const long cx = std::min(ncx - 1, static_cast<long>((px - x0) / radius));
+    const long cy = std::min(ncy - 1, static_cast<long>((py - y0) / radius));
+    return std::pair{cx, cy};
+  };
+
+  // Bucket the particles by cell (counting sort).
+  std::vector<std::size_t> cell_start(static_cast<std::size_t>(ncx * ncy) + 1, 0);
+  std::vector<long> cell_index(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto [cx, cy] = cell_of(particles.x[a], particles.y[a]);
+    cell_index[a] = cy * ncx + cx;
+    ++cell_start[static_cast<std::size_t>(cell_index[a]) + 1];
+  }
+  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  std::vector<int> in_cell(n);
+  {
+    std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t a = 0; a < n; ++a)
+      in_cell[fill[static_cast<std::size_t>(cell_index[a])]++] = static_cast<int>(a);
+  }
+
+  const double radius2 = radius * radius;
+  for (std::size_t a = 0; a < n; ++a) {
+    const double xa = particles.x[a], ya = particles.y[a];
+    const auto [cx, cy] = cell_of(xa, ya);
+    for (long jy = std::max(0L, cy - 1); jy <= std::min(ncy - 1, cy + 1); ++jy) {
+      for (long jx = std::max(0L, cx - 1); jx <= std::min(ncx - 1, cx + 1); ++jx) {
+        const auto c = static_cast<std::size_t>(jy * ncx + jx);
+        for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+          const int b = in_cell[k];
+          if (static_cast<std::size_t>(b) == a) continue;
+          const double rx = xa - particles.x[b], ry = ya - particles.y[b];
+          const double r2 = rx * rx + ry * ry;
+          if (r2 >= radius2) continue;
+          const double r = std::sqrt(r2);
+          const double dwdr = kernel.derivative(r);
+          pairs.neighbour.push_back(b);
+          pairs.r.push_back(r);
+          pairs.rx.push_back(rx);
+          pairs.ry.push_back(ry);
+          pairs.w.push_back(kernel.value(r));
+          pairs.gx.push_back(dwdr * rx / r);
+          pairs.gy.push_back(dwdr * ry / r);
+        }
+      }
+    }
+    pairs.offset[a + 1] = pairs.neighbour.size();
+  }
+  return pairs;
+}
+
+}  // namespace eisph

@@ -1,0 +1,52 @@
+#include "operators/mls_interpolation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+namespace eisph {
+
+SparseMatrix build_mls_interpolation(const ParticleSet& particles, const QuarticKernel& kernel,
+                                     const std::vector<SamplePoint>& points) {
+  using Basis = Eigen::Matrix<double, 6, 1>;
+  const double radius = kernel.support_radius(), h = kernel.h();
+  const auto basis = [h](double dx, double dy) {
+    const double sx = dx / h, sy = dy / h;  // scaled for conditioning
+    return Basis(1.0, sx, sy, sx * sx, sx * sy, sy * sy);
+  };
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<int> near;
+  std::vector<double> weight;
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    near.clear();
+    weight.clear();
+    Eigen::Matrix<double, 6, 6> moment = Eigen::Matrix<double, 6, 6>::Zero();
+    for (std::size_t b = 0; b < particles.size(); ++b) {
+      const double dx = particles.x[b] - points[s].x, dy = particles.y[b] - points[s].y;
+      const double r = std::hypot(dx, dy);
+      if (r >= radius) continue;
+      const double wb = particles.volume[b] * kernel.value(r);
+      const Basis pb = basis(dx, dy);
+      moment.noalias() += wb * pb * pb.transpose();
+      near.push_back(static_cast<int>(b));
+      weight.push_back(wb);
+    }
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(moment);
+    if (near.size() < 6 || lu.rank() < 6)
+      throw std::runtime_error("MLS interpolation: too few particles around the sample point (" +
+                               std::to_string(points[s].x) + ", " + std::to_string(points[s].y) + ")");
+    const Basis c = lu.solve(Basis::Unit(0));  // M^{-1} P(0), M symmetric
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      const auto b = static_cast<std::size_t>(near[k]);
+      const double psi = c.dot(basis(particles.x[b] - points[s].x, particles.y[b] - points[s].y)) * weight[k];
+      triplets.emplace_back(static_cast<int>(s), near[k], psi);
+    }
+  }
+  SparseMatrix m(static_cast<Eigen::Index>(points.size()), static_cast<Eigen::Index>(particles.size()));
+  m.setFromTriplets(triplets.begin(), triplets.end());
+  return m;
+}
+
+}  // namespace eisph

@@ -1,0 +1,39 @@
+// The linear SPH operators of the paper as constant sparse matrices over all
+// particles. Rows exist for the particles that carry equations (fluid and
+// boundary); dummy rows are empty. Density is constant, so m_b / rho_b = V_b.
+#pragma once
+
+#include <Eigen/SparseCore>
+
+#include "neighbours/neighbour_pairs.hpp"
+#include "particles/particle_set.hpp"
+
+namespace eisph {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+struct VectorOperator {
+  SparseMatrix x, y;  // the x and y parts
+};
+
+// Divergence, eq. 17:  (div u)_a = -1/rho_a sum_b m_b u_ab . grad_a W_ab
+//                                =  sum_b V_b (u_b - u_a) . grad_a W_ab
+// D.x acts on the x component, D.y on the y component. Also used for the
+// conservative convection div(u phi) (eq. 18): D.x (u o phi) + D.y (v o phi).
+VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs);
+
+// Symmetric pressure gradient, eq. 16:
+//   (grad p)_a = rho_a sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
+//              = sum_b V_b (p_a + p_b) grad_a W_ab
+VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs);
+
+// The Laplacian of Morris et al. (1997, eq. 19) and Cummins & Rudman (1999,
+// eq. 20), which coincide for constant density and viscosity:
+//   (lap phi)_a = sum_b 2 V_b (phi_a - phi_b) x_ab . grad_a W_ab / (r_ab^2 + eta^2)
+// Viscous term: nu * L. Pressure Laplacian: L (lap p = rho/dt div u*).
+SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta);
+
+// True where a particle carries equations (a row of the operators).
+inline bool carries_equations(ParticleKind kind) { return kind != ParticleKind::dummy; }
+
+}  // namespace eisph

@@ -1,0 +1,125 @@
+#include "solver/eisph_solver.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "geometry/cavity.hpp"
+#include "solver/time_step.hpp"
+
+namespace eisph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+ParticleSet make_particles(const CaseConfig& c) {
+  return make_cavity({c.cavity.length, c.cavity.n, c.cavity.lid_velocity, c.cavity.dummy_layers,
+                      c.cavity.lid_corners == LidCorners::lid});
+}
+
+// The pressure Poisson matrix on the unknowns (fluid and boundary particles):
+// A = S L P, the dummies' columns folded onto their linked boundary particles.
+PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const WallBoundary& boundary,
+                                  const ParticleSet& particles, const CaseConfig::Solver& settings) {
+  const SparseMatrix rows = boundary.unknown_rows() * laplacian;
+  PoissonSolver::Matrix A = (rows * boundary.pressure_prolongation()).pruned();
+  // A closed cavity has no pressure boundary: p is fixed up to a constant,
+  // chosen as zero mean over the fluid particles (volume-weighted).
+  const auto& unknowns = boundary.unknown_particles();
+  Eigen::VectorXd mean_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    const auto a = static_cast<std::size_t>(unknowns[k]);
+    if (particles.kind[a] == ParticleKind::fluid) mean_weights[static_cast<Eigen::Index>(k)] = particles.volume[a];
+  }
+  mean_weights /= mean_weights.sum();
+  return PoissonSolver(std::move(A), settings, std::move(mean_weights));
+}
+
+}  // namespace
+
+EisphSolver::EisphSolver(const CaseConfig& config)
+    : config_(config),
+      particles_(make_particles(config)),
+      kernel_(config.kernel.h_over_dx * particles_.dx),
+      pairs_(find_neighbour_pairs(particles_, kernel_)),
+      divergence_(build_divergence(particles_, pairs_)),
+      gradient_(build_symmetric_gradient(particles_, pairs_)),
+      laplacian_(build_laplacian(particles_, pairs_, config.kernel.eta_over_h * kernel_.h())),
+      boundary_(particles_, config.solver.dummy_velocity),
+      poisson_(make_poisson_solver(laplacian_, boundary_, particles_, config.solver)),
+      u_ref_(std::abs(config.cavity.lid_velocity)),
+      l_ref_(config.cavity.length),
+      rho_(config.fluid.rho),
+      nu_(config.fluid.nu) {
+  const auto start = Clock::now();
+  dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
+  const auto n = static_cast<Eigen::Index>(particles_.size());
+  fluid_mask_ = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index a = 0; a < n; ++a)
+    if (particles_.kind[static_cast<std::size_t>(a)] == ParticleKind::fluid) fluid_mask_[a] = 1.0;
+  state_.u = Eigen::VectorXd::Zero(n);
+  state_.v = Eigen::VectorXd::Zero(n);
+  state_.p = Eigen::VectorXd::Zero(n);
+  boundary_.apply_velocity(state_.u, state_.v);  // fluid at rest, walls moving from t = 0
+  setup_seconds_ = poisson_.setup_seconds() + seconds_since(start);
+}
+
+void EisphSolver::set_state(FlowState state) {
+  if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
+    throw std::invalid_argument("EisphSolver::set_state: field sizes do not match the particles");
+  state_ = std::move(state);
+}
+
+StepResult EisphSolver::step() {
+  const Eigen::VectorXd& u = state_.u;
+  const Eigen::VectorXd& v = state_.v;
+  const bool incremental = config_.solver.projection == ProjectionScheme::incremental;
+  StepResult result;
+
+  // 1. Predictor, explicit (eqs. 18, 19):
+  //    u* = u^n + dt [ nu L u^n - div(u^n u^n) + F  (- G p^n / rho, incremental) ]
+  auto start = Clock::now();
+  u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
+  v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
+  if (incremental) {
+    u_star_ -= (dt_ / rho_) * (gradient_.x * state_.p);
+    v_star_ -= (dt_ / rho_) * (gradient_.y * state_.p);
+  }
+  boundary_.apply_velocity(u_star_, v_star_);  // walls hold u_wall; dummies by their rule
+  times_.predictor += seconds_since(start);
+
+  // 2. Pressure Poisson equation on fluid and boundary particles:
+  //    L q = rho/dt D u*,  q = p^{n+1} (paper) or p^{n+1} - p^n (incremental)
+  start = Clock::now();
+  rhs_ = (rho_ / dt_) * (boundary_.unknown_rows() * (divergence_.x * u_star_ + divergence_.y * v_star_));
+  times_.poisson_rhs += seconds_since(start);
+  start = Clock::now();
+  if (!incremental && q_.size() == 0) q_ = boundary_.unknown_rows() * state_.p;
+  if (incremental) q_.setZero(rhs_.size());
+  result.poisson = poisson_.solve(rhs_, q_);
+  times_.poisson_solve += seconds_since(start);
+
+  // 3. Projection: u^{n+1} = u* - dt/rho G q; dummies copy the pressure of their link.
+  start = Clock::now();
+  q_all_ = boundary_.pressure_prolongation() * q_;
+  Eigen::VectorXd u_new = u_star_ - (dt_ / rho_) * (gradient_.x * q_all_);
+  Eigen::VectorXd v_new = v_star_ - (dt_ / rho_) * (gradient_.y * q_all_);
+  boundary_.apply_velocity(u_new, v_new);
+  const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * fluid_mask_.array();
+  result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
+  result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * fluid_mask_.array()).maxCoeff();
+  state_.u = std::move(u_new);
+  state_.v = std::move(v_new);
+  if (incremental) state_.p += q_all_;
+  else state_.p = q_all_;
+  state_.time += dt_;
+  ++state_.step;
+  times_.projection += seconds_since(start);
+  return result;
+}
+
+}  // namespace eisph

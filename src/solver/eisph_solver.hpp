@@ -1,0 +1,77 @@
+// The Eulerian ISPH solver: particles fixed in space, so Setup builds the
+// neighbour pairs, every SPH operator and the pressure solver once, and a
+// time step is a few sparse products and one solve with a fixed matrix.
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "boundary/wall_boundary.hpp"
+#include "case/case_config.hpp"
+#include "kernel/quartic_kernel.hpp"
+#include "linalg/poisson_solver.hpp"
+#include "neighbours/neighbour_pairs.hpp"
+#include "operators/sph_operators.hpp"
+#include "particles/particle_set.hpp"
+
+namespace eisph {
+
+// The flow at one time level, over all particles.
+struct FlowState {
+  Eigen::VectorXd u, v, p;
+  double time = 0;
+  long step = 0;
+};
+
+struct StepResult {
+  double steady_residual = 0;  // max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid particles
+  double max_speed = 0;        // max |u| over fluid particles
+  PoissonSolveStats poisson;
+};
+
+// Wall-clock seconds spent in each fractional step, summed over the run.
+struct PhaseTimes {
+  double predictor = 0, poisson_rhs = 0, poisson_solve = 0, projection = 0;
+  double total() const { return predictor + poisson_rhs + poisson_solve + projection; }
+};
+
+class EisphSolver {
+ public:
+  explicit EisphSolver(const CaseConfig& config);
+
+  // Advances the flow by one time step dt.
+  StepResult step();
+
+  const ParticleSet& particles() const { return particles_; }
+  const QuarticKernel& kernel() const { return kernel_; }
+  const FlowState& state() const { return state_; }
+  void set_state(FlowState state);
+  double dt() const { return dt_; }
+  double reference_velocity() const { return u_ref_; }
+  double reference_length() const { return l_ref_; }
+  const PhaseTimes& phase_times() const { return times_; }
+  double setup_seconds() const { return setup_seconds_; }
+  double poisson_setup_seconds() const { return poisson_.setup_seconds(); }
+  std::size_t pressure_unknowns() const { return boundary_.unknown_particles().size(); }
+  std::size_t neighbour_pairs() const { return pairs_.size(); }
+
+ private:
+  CaseConfig config_;
+  ParticleSet particles_;
+  QuarticKernel kernel_;
+  NeighbourPairs pairs_;
+  VectorOperator divergence_, gradient_;  // D (eq. 17), G (eq. 16)
+  SparseMatrix laplacian_;                // L (eqs. 19, 20)
+  WallBoundary boundary_;
+  PoissonSolver poisson_;                 // A = S L P, fixed
+  double dt_, u_ref_, l_ref_, rho_, nu_;
+  Eigen::VectorXd fluid_mask_;            // 1 on fluid particles
+  FlowState state_;
+  PhaseTimes times_;
+  double setup_seconds_ = 0;
+  // work vectors, reused every step
+  Eigen::VectorXd u_star_, v_star_, rhs_, q_, q_all_;
+};
+
+}  // namespace eisph

@@ -1,0 +1,245 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "app/progress.hpp"
+#include "io/snapshot.hpp"
+#include "io/text_output.hpp"
+
+namespace fs = std::filesystem;
+using namespace eisph;
+
+namespace {
+
+// A fresh, empty directory under the system temp dir, removed afterwards.
+class IoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("eisph_io_") + info->name() + "_" +
+                                        std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool has_tmp_file(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.path().extension() == ".tmp") return true;
+  return false;
+}
+
+// Decodes the appended raw block of the DataArray named `name` (header_type UInt64).
+template <class T>
+std::vector<T> appended_array(const std::string& vtu, const std::string& name) {
+  const auto element = vtu.find("Name=\"" + name + "\"");
+  EXPECT_NE(element, std::string::npos) << name;
+  const auto attribute = vtu.find("offset=\"", element) + 8;
+  const std::size_t offset = std::stoul(vtu.substr(attribute));
+  const auto data = vtu.find('_', vtu.find("<AppendedData encoding=\"raw\">")) + 1;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, vtu.data() + data + offset, sizeof bytes);
+  EXPECT_EQ(bytes % sizeof(T), 0u);
+  std::vector<T> values(bytes / sizeof(T));
+  std::memcpy(values.data(), vtu.data() + data + offset + sizeof bytes, bytes);
+  return values;
+}
+
+}  // namespace
+
+TEST_F(IoTest, SnapshotSeriesWritesVtuAndPvd) {
+  const std::vector<double> x{0.0, 0.1, 0.2}, y{1.0, 1.1, -1.2}, u{0.5, -0.25, 1e-300},
+      v{3.0, 0.1, 2.0 / 3.0}, p{101325.0, -7.5, 0.0}, volume{1e-4, 2e-4, 3e-4};
+  const std::vector<int> kind{0, 1, 2};
+  const SnapshotFields fields{x, y, u, v, p, volume, kind};
+
+  SnapshotSeries series(dir_ / "out", "cavity");
+  const fs::path first = series.write(0.0, fields);
+  const fs::path second = series.write(0.125, fields);
+  EXPECT_EQ(series.count(), 2u);
+  EXPECT_EQ(first, dir_ / "out" / "cavity_000000.vtu");
+  EXPECT_EQ(second, dir_ / "out" / "cavity_000001.vtu");
+  ASSERT_TRUE(fs::exists(first));
+  ASSERT_TRUE(fs::exists(second));
+  EXPECT_FALSE(has_tmp_file(dir_));
+
+  const std::string pvd = read_text(dir_ / "out" / "cavity.pvd");
+  EXPECT_NE(pvd.find("type=\"Collection\""), std::string::npos);
+  EXPECT_NE(pvd.find("timestep=\"0\" part=\"0\" file=\"cavity_000000.vtu\""), std::string::npos);
+  EXPECT_NE(pvd.find("timestep=\"0.125\" part=\"0\" file=\"cavity_000001.vtu\""), std::string::npos);
+
+  const std::string vtu = read_text(second);
+  EXPECT_NE(vtu.find("NumberOfPoints=\"3\""), std::string::npos);
+  EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
+  for (const char* name : {"velocity", "pressure", "volume", "kind"})
+    EXPECT_NE(vtu.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
+  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+  EXPECT_TRUE(vtu.ends_with(tail));
+
+  const auto points = appended_array<double>(vtu, "Points");
+  const auto velocity = appended_array<double>(vtu, "velocity");
+  ASSERT_EQ(points.size(), 9u);
+  ASSERT_EQ(velocity.size(), 9u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(points[3 * i], x[i]);
+    EXPECT_EQ(points[3 * i + 1], y[i]);
+    EXPECT_EQ(points[3 * i + 2], 0.0);
+    EXPECT_EQ(velocity[3 * i], u[i]);
+    EXPECT_EQ(velocity[3 * i + 1], v[i]);
+    EXPECT_EQ(velocity[3 * i + 2], 0.0);
+  }
+  EXPECT_EQ(appended_array<double>(vtu, "pressure"), p);
+  EXPECT_EQ(appended_array<double>(vtu, "volume"), volume);
+  EXPECT_EQ(appended_array<std::int32_t>(vtu, "kind"), (std::vector<std::int32_t>{0, 1, 2}));
+  EXPECT_EQ(appended_array<std::int64_t>(vtu, "connectivity"), (std::vector<std::int64_t>{0, 1, 2}));
+  EXPECT_EQ(appended_array<std::int64_t>(vtu, "offsets"), (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(appended_array<std::uint8_t>(vtu, "types"), (std::vector<std::uint8_t>{1, 1, 1}));
+  // The blocks (8-byte header + data each) exactly fill the appended section.
+  const std::size_t data = vtu.find('_', vtu.find("<AppendedData")) + 1;
+  const std::size_t block_bytes = 8 * 8 + (9 + 9 + 3 + 3) * 8 + 3 * 4 + 2 * 3 * 8 + 3;
+  EXPECT_EQ(data + block_bytes + tail.size(), vtu.size());
+}
+
+TEST_F(IoTest, SnapshotRejectsUnwritableDirectory) {
+  fs::create_directories(dir_);
+  write_file_atomically(dir_ / "plain_file", "x");
+  const std::vector<double> a{0.0};
+  const std::vector<int> k{0};
+  SnapshotSeries series(dir_ / "plain_file" / "sub", "s");
+  try {
+    series.write(0.0, {a, a, a, a, a, a, k});
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("plain_file"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(IoTest, ProfileCsvRoundTrips) {
+  const LineProfile profile{{0.0, 0.5, 1.0}, {0.25, 0.25, 0.25}, {1.0 / 3.0, -0.125, 12345.6789}, {0, 1e-12, -2}, {7, 8, 9}};
+  const fs::path path = dir_ / "sub" / "profile.csv";
+  write_profile_csv(path, profile);
+  EXPECT_FALSE(has_tmp_file(dir_));
+
+  std::ifstream in(path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "x,y,u,v,p");
+  const std::array columns{&profile.x, &profile.y, &profile.u, &profile.v, &profile.p};
+  for (std::size_t row = 0; row < 3; ++row) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::stringstream cells(line);
+    std::string cell;
+    for (const auto* column : columns) {
+      ASSERT_TRUE(std::getline(cells, cell, ','));
+      const double expected = (*column)[row];
+      EXPECT_NEAR(std::stod(cell), expected, 1e-9 * std::abs(expected)) << line;
+    }
+  }
+  EXPECT_FALSE(std::getline(in, line));
+}
+
+TEST_F(IoTest, JsonRoundTrips) {
+  const nlohmann::json document = {{"case", "cavity"}, {"re", 100.0}, {"steps", 1200}, {"ok", true},
+                                   {"errors", {{"u", 1.5e-3}, {"v", 2.25e-3}}}};
+  const fs::path path = dir_ / "result.json";
+  write_json(path, document);
+  EXPECT_FALSE(has_tmp_file(dir_));
+  const std::string text = read_text(path);
+  EXPECT_NE(text.find("\n  \"case\": \"cavity\""), std::string::npos);  // indent 2
+  EXPECT_EQ(nlohmann::json::parse(text), document);
+}
+
+TEST_F(IoTest, AtomicWriteReplacesWithoutTmp) {
+  const fs::path path = dir_ / "a" / "b.txt";
+  write_file_atomically(path, "first");
+  write_file_atomically(path, "second\n");
+  EXPECT_EQ(read_text(path), "second\n");
+  EXPECT_FALSE(fs::exists(fs::path(path) += ".tmp"));
+  EXPECT_FALSE(has_tmp_file(dir_));
+}
+
+TEST(IoMemory, PeakMemoryIsPositive) { EXPECT_GT(peak_memory_mib(), 0.0); }
+
+namespace {
+std::string file_contents(std::FILE* file) {
+  std::fflush(file);
+  std::rewind(file);
+  std::string text;
+  for (int c; (c = std::fgetc(file)) != EOF;) text += static_cast<char>(c);
+  return text;
+}
+}  // namespace
+
+TEST(ProgressReporter, LogLineHasStepTimeAndResiduals) {
+  std::FILE* log = std::tmpfile();
+  std::FILE* bar = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  ASSERT_NE(bar, nullptr);
+  ProgressReporter reporter(log, bar);
+  StepReport report;
+  report.step = 1200;
+  report.time = 3.6;
+  report.dt = 3e-3;
+  report.end_time = 10;
+  report.steady_residual = 1.234e-3;
+  report.steady_tolerance = 1e-5;
+  report.pressure_iterations = 12;
+  report.pressure_residual = 3.1e-11;
+  reporter.log_line(report);
+  reporter.message("done");
+  const std::string text = file_contents(log);
+  for (const char* expected : {"Step 1200", "t = 3.6000e+00", "dt = 3.0000e-03",
+                               "steady residual = 1.234e-03", "(tol 1e-05)", "12 iterations",
+                               "residual 3.1e-11", "elapsed ", " left", "\ndone\n"})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << " in:\n" << text;
+
+  reporter.update_bar(report);
+  reporter.finish();
+  EXPECT_EQ(file_contents(bar), "");
+  EXPECT_GE(reporter.elapsed_seconds(), 0.0);
+  std::fclose(log);
+  std::fclose(bar);
+}
+
+TEST(ProgressReporter, DirectSolveWithoutTolerance) {
+  char* buffer = nullptr;
+  std::size_t size = 0;
+  std::FILE* log = open_memstream(&buffer, &size);
+  ASSERT_NE(log, nullptr);
+  ProgressReporter reporter(log, log);
+  StepReport report;
+  report.step = 7;
+  report.time = 0.5;
+  report.dt = 0.01;
+  report.end_time = 1;
+  report.steady_residual = 0.2;
+  reporter.log_line(report);
+  reporter.update_bar(report);  // memstream is no terminal
+  std::fclose(log);
+  const std::string text(buffer, size);
+  std::free(buffer);
+  EXPECT_NE(text.find("Step 7  t = 5.0000e-01  dt = 1.0000e-02"), std::string::npos) << text;
+  EXPECT_NE(text.find("direct solve"), std::string::npos) << text;
+  EXPECT_EQ(text.find("tol"), std::string::npos) << text;
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+}
