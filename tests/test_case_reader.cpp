@@ -298,9 +298,9 @@ TEST(CaseReaderShippedCases, CavityCasesReadWithTheirViscosityAndResolution) {
     EXPECT_EQ(config.cavity.n, expected.n);
     EXPECT_EQ(config.time.end, expected.end);
     EXPECT_EQ(config.name, "cavity_" + fs::path(expected.file).stem().string());
-    EXPECT_EQ(config.solver.projection, ProjectionScheme::incremental);
-    EXPECT_EQ(config.solver.dummy_velocity, DummyVelocityRule::mirror);
-    EXPECT_EQ(config.solver.pressure_solver, PressureSolver::direct);
+    EXPECT_EQ(config.solver.projection, CaseConfig{}.solver.projection);  // shipped cases use the defaults
+    EXPECT_EQ(config.solver.dummy_velocity, CaseConfig{}.solver.dummy_velocity);
+    EXPECT_EQ(config.solver.pressure_solver, CaseConfig{}.solver.pressure_solver);
     EXPECT_EQ(config.output.log_every, 500);
   }
 }
