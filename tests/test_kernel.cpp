@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -258,6 +259,37 @@ TEST(NeighbourPairs, SameSetsAsBruteForceSearch) {
     }
     EXPECT_EQ(pairs.size(), total) << "h/dx = " << f;
   }
+}
+
+// Lattice pairs at a distance of exactly 2.5 h (here 3 dx, h = 1.2 dx) sit on
+// the edge of the support: r^2 < (2.5 h)^2 decides them by round-off, but the
+// decision must be the one the brute-force search makes. For N = 33 the pairs
+// between columns i = 14 and 17 (and rows j = 14 and 17) have r = 2.5 h (1 - 3.3e-16)
+// and are missed by the cell list: floor((x - x0) / 2.5h) puts them two cells
+// apart (5.999... rounds down, 7 stays 7), outside the 3x3 cells searched.
+// 168 of 41700 pairs are missed. Also N = 61, 63 at h = 1.2 dx, and other N at
+// h = 1.6 dx and 2 dx. Harmless numerically (W ~ 1e-60 alpha there) but it
+// breaks the documented contract "all b != a with r_ab < 2.5 h".
+TEST(NeighbourPairs, SameSetsAsBruteForceAtTheSupportEdge) {
+  const auto [p, k, pairs] = cavity_pairs(33, 1.2);
+  std::size_t missed = 0, total = 0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const std::set<int> found(pairs.neighbour.begin() + static_cast<std::ptrdiff_t>(pairs.offset[a]),
+                              pairs.neighbour.begin() + static_cast<std::ptrdiff_t>(pairs.offset[a + 1]));
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (b == a || !within_support(p, k, a, b)) continue;
+      ++total;
+      if (!found.count(static_cast<int>(b))) {
+        ++missed;
+        if (missed <= 4)
+          ADD_FAILURE() << "pair missed: a at (" << std::lround(p.x[a] / p.dx) << ", " << std::lround(p.y[a] / p.dx)
+                        << "), b at (" << std::lround(p.x[b] / p.dx) << ", " << std::lround(p.y[b] / p.dx)
+                        << "), r/(2.5h) - 1 = " << std::hypot(p.x[a] - p.x[b], p.y[a] - p.y[b]) / k.support_radius() - 1;
+      }
+    }
+  }
+  EXPECT_EQ(missed, 0u) << "of " << total << " pairs";
+  EXPECT_EQ(pairs.size(), total);
 }
 
 TEST(NeighbourPairs, InteriorStencil) {

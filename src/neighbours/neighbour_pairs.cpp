@@ -12,16 +12,19 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticK
   if (n == 0) return pairs;
 
   const double radius = kernel.support_radius();
+  // Cells a little wider than the support, so that a pair at r = 2.5 h to
+  // within round-off never lands two cells apart.
+  const double cell = radius * (1 + 1e-9);
   const auto [xmin, xmax] = std::minmax_element(particles.x.begin(), particles.x.end());
   const auto [ymin, ymax] = std::minmax_element(particles.y.begin(), particles.y.end());
   const double x0 = *xmin, y0 = *ymin;
   const auto cells_along = [&](double extent) {
-    return static_cast<long>(std::floor(extent / radius)) + 1;
+    return static_cast<long>(std::floor(extent / cell)) + 1;
   };
   const long ncx = cells_along(*xmax - x0), ncy = cells_along(*ymax - y0);
   const auto cell_of = [&](double px, double py) {
-    const long cx = std::min(ncx - 1, static_cast<long>((px - x0) / radius));
-    const long cy = std::min(ncy - 1, static_cast<long>((py - y0) / radius));
+    const long cx = std::min(ncx - 1, static_cast<long>((px - x0) / cell));
+    const long cy = std::min(ncy - 1, static_cast<long>((py - y0) / cell));
     return std::pair{cx, cy};
   };
 

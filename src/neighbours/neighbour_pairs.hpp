@@ -23,7 +23,7 @@ struct NeighbourPairs {
   std::size_t size() const { return neighbour.size(); }
 };
 
-// Cell-list search, O(N). Cells of size 2.5 h.
+// Cell-list search, O(N), cells just wider than 2.5 h.
 NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticKernel& kernel);
 
 }  // namespace eisph

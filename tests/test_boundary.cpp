@@ -1,0 +1,281 @@
+// Tests of the cavity geometry and of the wall boundary: particle counts,
+// dummy links, lid velocity, the copy and mirror dummy-velocity rules, and the
+// pressure prolongation.
+#include "boundary/wall_boundary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+#include "geometry/cavity.hpp"
+
+namespace eisph {
+namespace {
+
+CavityGeometry cavity(int n, bool corners_move_with_lid = false, double lid = 1.0) {
+  CavityGeometry g;
+  g.n = n;
+  g.corners_move_with_lid = corners_move_with_lid;
+  g.lid_velocity = lid;
+  return g;
+}
+
+// Lattice index of a particle (positions are i dx exactly, up to the rounding of i * dx).
+long node(const ParticleSet& p, double coordinate) { return std::lround(coordinate / p.dx); }
+
+TEST(WallCavity, ParticleCounts) {
+  for (const int n : {10, 60}) {
+    const ParticleSet p = make_cavity(cavity(n));
+    const auto N = static_cast<std::size_t>(n);
+    EXPECT_EQ(p.size(), (N + 9) * (N + 9)) << "n = " << n;  // (N+1+2*4)^2
+    EXPECT_EQ(p.count(ParticleKind::fluid), (N - 1) * (N - 1));
+    EXPECT_EQ(p.count(ParticleKind::boundary), 4 * N);
+    EXPECT_EQ(p.count(ParticleKind::dummy), (N + 9) * (N + 9) - (N + 1) * (N + 1));
+    EXPECT_DOUBLE_EQ(p.dx, 1.0 / n);
+    for (std::size_t a = 0; a < p.size(); ++a) EXPECT_DOUBLE_EQ(p.volume[a], p.dx * p.dx);
+  }
+  const ParticleSet p60 = make_cavity(cavity(60));
+  EXPECT_EQ(p60.size(), 4761u);
+  EXPECT_EQ(p60.count(ParticleKind::fluid), 3481u);
+  EXPECT_EQ(p60.count(ParticleKind::boundary), 240u);
+  EXPECT_EQ(p60.count(ParticleKind::dummy), 1040u);
+  CavityGeometry three = cavity(60);
+  three.dummy_layers = 3;
+  EXPECT_EQ(make_cavity(three).size(), 67u * 67u);
+
+  const WallBoundary wb(p60, DummyVelocityRule::copy);
+  EXPECT_EQ(wb.unknown_particles().size(), 3721u);  // fluid + boundary
+  EXPECT_EQ(wb.pressure_prolongation().rows(), 4761);
+  EXPECT_EQ(wb.pressure_prolongation().cols(), 3721);
+  EXPECT_EQ(wb.unknown_rows().rows(), 3721);
+  EXPECT_EQ(wb.unknown_rows().cols(), 4761);
+}
+
+TEST(WallCavity, KindsFollowTheLattice) {
+  const int n = 10;
+  const ParticleSet p = make_cavity(cavity(n));
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const long i = node(p, p.x[a]), j = node(p, p.y[a]);
+    EXPECT_NEAR(p.x[a], static_cast<double>(i) * p.dx, 1e-15);
+    EXPECT_NEAR(p.y[a], static_cast<double>(j) * p.dx, 1e-15);
+    const bool inside = i >= 0 && i <= n && j >= 0 && j <= n;
+    const bool on_wall = inside && (i == 0 || j == 0 || i == n || j == n);
+    const ParticleKind expected = !inside ? ParticleKind::dummy : on_wall ? ParticleKind::boundary : ParticleKind::fluid;
+    EXPECT_EQ(p.kind[a], expected) << "(" << i << ", " << j << ")";
+  }
+}
+
+TEST(WallDummyLinks, EveryDummyLinksToTheNearestBoundaryNode) {
+  const int n = 10;
+  const ParticleSet p = make_cavity(cavity(n));
+  const WallBoundary wb(p, DummyVelocityRule::copy);  // throws if a dummy is unlinked
+  std::size_t corner_dummies = 0;
+  for (std::size_t d = 0; d < p.size(); ++d) {
+    if (p.kind[d] != ParticleKind::dummy) {
+      EXPECT_EQ(p.link[d], -1);
+      continue;
+    }
+    ASSERT_GE(p.link[d], 0);
+    const auto l = static_cast<std::size_t>(p.link[d]);
+    ASSERT_EQ(p.kind[l], ParticleKind::boundary) << "dummy " << d;
+    const long i = node(p, p.x[d]), j = node(p, p.y[d]);
+    EXPECT_EQ(node(p, p.x[l]), std::clamp(i, 0L, static_cast<long>(n)));
+    EXPECT_EQ(node(p, p.y[l]), std::clamp(j, 0L, static_cast<long>(n)));
+    // Brute force: the link is the unique nearest boundary particle.
+    const double to_link = std::hypot(p.x[d] - p.x[l], p.y[d] - p.y[l]);
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (p.kind[b] != ParticleKind::boundary || b == l) continue;
+      // Lattice distances differ by at least ~0.1 dx when they differ at all.
+      EXPECT_GT(std::hypot(p.x[d] - p.x[b], p.y[d] - p.y[b]), to_link + 0.1 * p.dx) << "dummy " << d << ", b " << b;
+    }
+    if ((i < 0 || i > n) && (j < 0 || j > n)) {
+      ++corner_dummies;
+      const long ci = i < 0 ? 0 : n, cj = j < 0 ? 0 : n;
+      EXPECT_EQ(node(p, p.x[l]), ci);
+      EXPECT_EQ(node(p, p.y[l]), cj);
+    }
+  }
+  EXPECT_EQ(corner_dummies, 4u * 4u * 4u);  // 4 layers x 4 layers at each corner
+}
+
+TEST(WallDummyLinks, UnlinkedDummyIsRejected) {
+  ParticleSet p = make_cavity(cavity(6));
+  const auto d = static_cast<std::size_t>(std::find(p.kind.begin(), p.kind.end(), ParticleKind::dummy) - p.kind.begin());
+  p.link[d] = -1;
+  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::copy), std::runtime_error);
+  // Linked to a fluid particle: also rejected.
+  p.link[d] = static_cast<int>(std::find(p.kind.begin(), p.kind.end(), ParticleKind::fluid) - p.kind.begin());
+  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::copy), std::runtime_error);
+}
+
+// Wall velocities, and the copy rule after apply_velocity on fields filled with a marker.
+void check_lid(bool corners_move_with_lid) {
+  const int n = 10;
+  const double lid = 1.5, marker = 7.25;
+  const ParticleSet p = make_cavity(cavity(n, corners_move_with_lid, lid));
+  // The wall velocity of boundary node (i, j): the lid j = N, its corners only if they move with it.
+  const auto wall_u = [&](long i, long j) {
+    const bool corner = i == 0 || i == n;
+    return j == n && (!corner || corners_move_with_lid) ? lid : 0.0;
+  };
+  const WallBoundary wb(p, DummyVelocityRule::copy);
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(p.size()), marker), v = u;
+  wb.apply_velocity(u, v);
+  std::size_t moving = 0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const auto e = static_cast<Eigen::Index>(a);
+    const long i = node(p, p.x[a]), j = node(p, p.y[a]);
+    switch (p.kind[a]) {
+      case ParticleKind::fluid:
+        EXPECT_EQ(u[e], marker);  // untouched
+        EXPECT_EQ(v[e], marker);
+        break;
+      case ParticleKind::boundary:
+        EXPECT_EQ(p.wall_u[a], wall_u(i, j)) << "(" << i << ", " << j << ")";
+        EXPECT_EQ(p.wall_v[a], 0.0);
+        EXPECT_EQ(u[e], wall_u(i, j)) << "(" << i << ", " << j << ")";
+        EXPECT_EQ(v[e], 0.0);
+        if (p.wall_u[a] != 0) ++moving;
+        break;
+      case ParticleKind::dummy: {
+        // Copy rule: u_dummy = u_wall(link).
+        const auto l = static_cast<std::size_t>(p.link[a]);
+        EXPECT_EQ(u[e], wall_u(node(p, p.x[l]), node(p, p.y[l]))) << "(" << i << ", " << j << ")";
+        EXPECT_EQ(v[e], 0.0) << "(" << i << ", " << j << ")";
+        EXPECT_EQ(p.wall_u[a], 0.0);
+        break;
+      }
+    }
+    if (p.kind[a] == ParticleKind::fluid) {
+      EXPECT_EQ(p.wall_u[a], 0.0);
+    }
+  }
+  // N-1 lid particles, or N+1 with the corners.
+  EXPECT_EQ(moving, corners_move_with_lid ? static_cast<std::size_t>(n + 1) : static_cast<std::size_t>(n - 1));
+}
+
+TEST(WallLid, CornersAtRestByDefault) { check_lid(false); }
+TEST(WallLid, CornersMoveWithLid) { check_lid(true); }
+
+TEST(WallMirror, OddExtensionBelowTheBottomWall) {
+  // u = b y and v = c y vanish on the bottom wall; the mirror rule
+  // u_d = 2 u_wall - u(x_m) = -u(x_m) must give exactly the odd extension
+  // u_d = b y_d (y_m = -y_d bitwise, so equality is exact).
+  const int n = 10;
+  const double b = 0.8, c = -0.35;
+  const ParticleSet p = make_cavity(cavity(n));
+  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  ASSERT_EQ(wb.rule(), DummyVelocityRule::mirror);
+  Eigen::VectorXd u(static_cast<Eigen::Index>(p.size())), v(u.size());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    u[static_cast<Eigen::Index>(a)] = b * p.y[a];
+    v[static_cast<Eigen::Index>(a)] = c * p.y[a];
+  }
+  const Eigen::VectorXd u0 = u, v0 = v;
+  wb.apply_velocity(u, v);
+  std::size_t checked = 0;
+  for (std::size_t d = 0; d < p.size(); ++d) {
+    if (p.kind[d] != ParticleKind::dummy || node(p, p.y[d]) >= 0) continue;
+    const auto e = static_cast<Eigen::Index>(d);
+    // The particle at the mirror point 2 x_link - x_d (a fluid particle: j_m = -j_d <= 4 < n).
+    const auto l = static_cast<std::size_t>(p.link[d]);
+    const long im = 2 * node(p, p.x[l]) - node(p, p.x[d]), jm = -node(p, p.y[d]);
+    std::size_t m = p.size();
+    for (std::size_t a = 0; a < p.size(); ++a)
+      if (p.kind[a] != ParticleKind::dummy && node(p, p.x[a]) == im && node(p, p.y[a]) == jm) m = a;
+    ASSERT_LT(m, p.size());
+    if (im == 0 || im == n) {
+      // Below a side wall (i = 0, N) the mirror point is a side-wall particle,
+      // at rest (not b y): u_d = 2 * 0 - 0.
+      ASSERT_EQ(p.kind[m], ParticleKind::boundary);
+      EXPECT_EQ(u[e], 0.0) << "dummy " << d;
+      EXPECT_EQ(v[e], 0.0) << "dummy " << d;
+      continue;
+    }
+    ASSERT_EQ(p.kind[m], ParticleKind::fluid);
+    EXPECT_EQ(u[e], -u0[static_cast<Eigen::Index>(m)]) << "dummy " << d;
+    EXPECT_EQ(v[e], -v0[static_cast<Eigen::Index>(m)]) << "dummy " << d;
+    EXPECT_EQ(u[e], b * p.y[d]) << "dummy " << d;
+    EXPECT_EQ(v[e], c * p.y[d]) << "dummy " << d;
+    ++checked;
+  }
+  // 4 layers below the wall, corner blocks included, except the 2 side-wall columns.
+  EXPECT_EQ(checked, 4u * static_cast<std::size_t>(n + 7));
+}
+
+TEST(WallMirror, LinearExtensionThroughTheLidVelocity) {
+  // u = U + b (y - L) takes the lid velocity U on the lid; above the lid
+  // (0 < i < N) the mirror rule continues it linearly: u_d = U + b (y_d - L).
+  const int n = 10;
+  const double lid = 1.5, b = 2.0;
+  const ParticleSet p = make_cavity(cavity(n, false, lid));
+  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  Eigen::VectorXd u(static_cast<Eigen::Index>(p.size())), v = Eigen::VectorXd::Zero(u.size());
+  for (std::size_t a = 0; a < p.size(); ++a) u[static_cast<Eigen::Index>(a)] = lid + b * (p.y[a] - 1.0);
+  wb.apply_velocity(u, v);
+  std::size_t checked = 0;
+  for (std::size_t d = 0; d < p.size(); ++d) {
+    const long i = node(p, p.x[d]), j = node(p, p.y[d]);
+    if (p.kind[d] != ParticleKind::dummy || j <= n || i <= 0 || i >= n) continue;
+    // Round-off of y - L and of 2U - u_m (values O(1)): a few ulps.
+    EXPECT_NEAR(u[static_cast<Eigen::Index>(d)], lid + b * (p.y[d] - 1.0), 1e-14) << "dummy " << d;
+    EXPECT_EQ(v[static_cast<Eigen::Index>(d)], 0.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4u * static_cast<std::size_t>(n - 1));
+}
+
+TEST(WallMirror, MissingMirrorParticleIsReported) {
+  // A wall particle at the origin with a dummy to its left and nothing to its right.
+  ParticleSet p;
+  p.dx = 0.1;
+  const int wall = p.add(0.0, 0.0, 0.01, ParticleKind::boundary);
+  const int d = p.add(-0.1, 0.0, 0.01, ParticleKind::dummy);
+  p.link[static_cast<std::size_t>(d)] = wall;
+  EXPECT_NO_THROW(WallBoundary(p, DummyVelocityRule::copy));
+  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::mirror), std::runtime_error);
+}
+
+TEST(WallPressure, ProlongationCopiesTheLinkedUnknown) {
+  const int n = 10;
+  const ParticleSet p = make_cavity(cavity(n));
+  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  const auto& unknowns = wb.unknown_particles();
+  const auto& unknown_of = wb.unknown_of_particle();
+  ASSERT_EQ(unknown_of.size(), p.size());
+  ASSERT_EQ(unknowns.size(), p.count(ParticleKind::fluid) + p.count(ParticleKind::boundary));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    const auto a = static_cast<std::size_t>(unknowns[k]);
+    EXPECT_NE(p.kind[a], ParticleKind::dummy);
+    EXPECT_EQ(unknown_of[a], static_cast<int>(k));
+    if (k > 0) {
+      EXPECT_LT(unknowns[k - 1], unknowns[k]);  // in particle order
+    }
+  }
+  Eigen::VectorXd q(static_cast<Eigen::Index>(unknowns.size()));
+  for (Eigen::Index k = 0; k < q.size(); ++k) q[k] = std::sin(1.3 * static_cast<double>(k)) + 2.0;  // distinct values
+  const Eigen::VectorXd pressure = wb.pressure_prolongation() * q;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const auto e = static_cast<Eigen::Index>(a);
+    EXPECT_EQ(wb.pressure_prolongation().row(e).nonZeros(), 1);
+    if (p.kind[a] == ParticleKind::dummy) {
+      EXPECT_EQ(unknown_of[a], -1);
+      EXPECT_EQ(pressure[e], pressure[p.link[a]]) << "dummy " << a;  // p_dummy = p_link (exact copy)
+    } else {
+      EXPECT_EQ(pressure[e], q[unknown_of[a]]);
+    }
+  }
+  // S P = I: restricting the prolongation gives the unknowns back.
+  const Eigen::VectorXd back = wb.unknown_rows() * pressure;
+  EXPECT_EQ((back - q).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace eisph

@@ -1,0 +1,323 @@
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "io/checkpoint.hpp"
+#include "particles/particle_set.hpp"
+
+namespace fs = std::filesystem;
+using namespace eisph;
+
+namespace {
+
+// A fresh, empty directory under the system temp dir, removed afterwards.
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("eisph_ckpt_") + info->name() + "_" +
+                                        std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
+
+// Values whose bit patterns a text format or a careless copy would lose.
+std::vector<double> awkward_values() {
+  using L = std::numeric_limits<double>;
+  return {0.0,
+          -0.0,
+          L::denorm_min(),
+          -L::denorm_min(),
+          L::min() / 3.0,  // subnormal
+          -L::min() / 7.0,
+          L::min(),
+          L::max(),
+          L::lowest(),
+          L::infinity(),
+          -L::infinity(),
+          std::bit_cast<double>(std::uint64_t{0x7ff8000000001234ULL}),  // quiet NaN with a payload
+          1.0 / 3.0,
+          -2.718281828459045,
+          std::nextafter(1.0, 2.0)};
+}
+
+Checkpoint sample_checkpoint() {
+  Checkpoint c;
+  c.case_name = "lid-driven cavity Re=100 \xc3\xa9";  // spaces and UTF-8
+  const auto values = awkward_values();
+  c.particle_count = values.size();
+  c.layout_hash = 0xfedcba9876543210ULL;
+  c.dt = 1e-3 / 3.0;
+  c.step = 1234567;
+  c.time = c.dt * static_cast<double>(c.step);
+  c.u = values;
+  c.v.assign(values.rbegin(), values.rend());
+  for (double value : values) c.p.push_back(-value);
+  return c;
+}
+
+// Offset of the particle_count field: magic, version, name length, name.
+std::size_t particle_count_offset(const Checkpoint& c) { return 8 + 4 + 4 + c.case_name.size(); }
+
+void put_u64(std::string& bytes, std::size_t offset, std::uint64_t value) {
+  for (std::size_t i = 0; i < 8; ++i)
+    bytes[offset + i] = static_cast<char>(static_cast<unsigned char>(value >> (8 * i)));
+}
+
+// Recomputes the trailing checksum after an edit, so only the edited field is wrong.
+void reseal(std::string& bytes) {
+  const auto sum = fnv1a64(std::as_bytes(std::span<const char>(bytes.data(), bytes.size() - 8)));
+  put_u64(bytes, bytes.size() - 8, sum);
+}
+
+// Expects read_checkpoint(path) to throw a one-line runtime_error naming the path and `reason`.
+void expect_rejected(const fs::path& path, const std::string& reason) {
+  try {
+    (void)read_checkpoint(path);
+    ADD_FAILURE() << "read_checkpoint accepted " << path << ", expected: " << reason;
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(reason), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+void expect_bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(bits(a[i]), bits(b[i])) << "index " << i;
+}
+
+}  // namespace
+
+TEST_F(CheckpointTest, RoundTripIsBitwiseExact) {
+  const Checkpoint c = sample_checkpoint();
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, c);
+  const Checkpoint r = read_checkpoint(path);
+  EXPECT_EQ(r.case_name, c.case_name);
+  EXPECT_EQ(r.particle_count, c.particle_count);
+  EXPECT_EQ(r.layout_hash, c.layout_hash);
+  EXPECT_EQ(bits(r.dt), bits(c.dt));
+  EXPECT_EQ(r.step, c.step);
+  EXPECT_EQ(bits(r.time), bits(c.time));
+  expect_bitwise_equal(r.u, c.u);
+  expect_bitwise_equal(r.v, c.v);
+  expect_bitwise_equal(r.p, c.p);
+  // Negative zero and subnormals really are in there.
+  EXPECT_TRUE(std::signbit(r.u[1]) && r.u[1] == 0.0);
+  EXPECT_EQ(std::fpclassify(r.u[4]), FP_SUBNORMAL);
+}
+
+TEST_F(CheckpointTest, RoundTripsEmptyStateAndExtremeStep) {
+  Checkpoint c;
+  c.step = std::numeric_limits<long>::min();
+  c.time = -0.0;
+  const fs::path path = dir_ / "empty.ckpt";
+  write_checkpoint(path, c);
+  const Checkpoint r = read_checkpoint(path);
+  EXPECT_EQ(r.case_name, "");
+  EXPECT_EQ(r.particle_count, 0u);
+  EXPECT_EQ(r.step, c.step);
+  EXPECT_EQ(bits(r.time), bits(-0.0));
+  EXPECT_TRUE(r.u.empty() && r.v.empty() && r.p.empty());
+}
+
+TEST_F(CheckpointTest, FileLayoutIsFixedWidthLittleEndian) {
+  const Checkpoint c = sample_checkpoint();
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, c);
+  const std::string bytes = read_bytes(path);
+  const std::size_t n = c.particle_count;
+  EXPECT_EQ(bytes.size(), 8 + 4 + 4 + c.case_name.size() + 8 * 5 + 3 * (8 + 8 * n) + 8);
+  EXPECT_EQ(bytes.substr(0, 8), "EISPHCK1");
+  EXPECT_EQ(bytes.substr(8, 4), std::string("\x01\x00\x00\x00", 4));
+  EXPECT_EQ(static_cast<unsigned char>(bytes[12]), c.case_name.size());
+  EXPECT_EQ(bytes.substr(16, c.case_name.size()), c.case_name);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[particle_count_offset(c)]), n);
+}
+
+TEST_F(CheckpointTest, AtomicWriteLeavesNoTempFile) {
+  const fs::path path = dir_ / "nested" / "deeper" / "run.ckpt";
+  Checkpoint c = sample_checkpoint();
+  write_checkpoint(path, c);  // creates the parent directories
+  c.step += 1;
+  write_checkpoint(path, c);  // replaces the previous checkpoint
+  EXPECT_EQ(read_checkpoint(path).step, c.step);
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
+    if (!entry.is_regular_file()) continue;
+    ++files;
+    EXPECT_EQ(entry.path(), path) << "stray file " << entry.path();
+  }
+  EXPECT_EQ(files, 1u);
+}
+
+TEST_F(CheckpointTest, WriteRefusesArraysOfWrongSize) {
+  Checkpoint c = sample_checkpoint();
+  c.p.pop_back();
+  EXPECT_THROW(write_checkpoint(dir_ / "bad.ckpt", c), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir_ / "bad.ckpt"));
+}
+
+TEST_F(CheckpointTest, RejectsMissingFile) {
+  expect_rejected(dir_ / "does_not_exist.ckpt", "no such file");
+  expect_rejected(dir_, "is a directory");
+}
+
+TEST_F(CheckpointTest, RejectsWrongMagic) {
+  const fs::path text = dir_ / "profile.csv";
+  write_bytes(text, "x,y,u,v,p\n0,0,0,0,0\n");
+  expect_rejected(text, "not an eisph checkpoint");
+
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, sample_checkpoint());
+  std::string bytes = read_bytes(path);
+  bytes[7] = '2';  // "EISPHCK2"
+  write_bytes(path, bytes);
+  expect_rejected(path, "not an eisph checkpoint");
+}
+
+TEST_F(CheckpointTest, RejectsUnsupportedVersion) {
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, sample_checkpoint());
+  std::string bytes = read_bytes(path);
+  bytes[8] = '\x02';
+  reseal(bytes);
+  write_bytes(path, bytes);
+  expect_rejected(path, "unsupported format version 2");
+}
+
+TEST_F(CheckpointTest, RejectsEveryTruncation) {
+  const fs::path good = dir_ / "run.ckpt";
+  write_checkpoint(good, sample_checkpoint());
+  const std::string bytes = read_bytes(good);
+  const fs::path path = dir_ / "cut.ckpt";
+  for (std::size_t length = 0; length < bytes.size(); ++length) {
+    SCOPED_TRACE("length " + std::to_string(length));
+    write_bytes(path, bytes.substr(0, length));
+    expect_rejected(path, "truncated");
+  }
+}
+
+TEST_F(CheckpointTest, RejectsFlippedByteAsCorrupt) {
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, sample_checkpoint());
+  const std::string good = read_bytes(path);
+
+  std::string bytes = good;
+  bytes[bytes.size() - 8 - 3] = static_cast<char>(bytes[bytes.size() - 8 - 3] ^ 0x10);  // inside p
+  write_bytes(path, bytes);
+  expect_rejected(path, "corrupt");
+
+  bytes = good;
+  bytes.back() = static_cast<char>(bytes.back() ^ 0x01);  // inside the checksum itself
+  write_bytes(path, bytes);
+  expect_rejected(path, "corrupt");
+
+  bytes = good;
+  bytes[20] = static_cast<char>(bytes[20] ^ 0x01);  // inside the case name
+  write_bytes(path, bytes);
+  expect_rejected(path, "corrupt");
+
+  // No single-bit error anywhere in the file goes unnoticed.
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    bytes = good;
+    bytes[i] = static_cast<char>(bytes[i] ^ 0x04);
+    write_bytes(path, bytes);
+    EXPECT_THROW((void)read_checkpoint(path), std::runtime_error) << "byte " << i;
+  }
+}
+
+TEST_F(CheckpointTest, RejectsTrailingBytes) {
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, sample_checkpoint());
+  write_bytes(path, read_bytes(path) + "extra");
+  expect_rejected(path, "corrupt");
+}
+
+TEST_F(CheckpointTest, RejectsArraySizesNotMatchingParticleCount) {
+  const Checkpoint c = sample_checkpoint();
+  const fs::path path = dir_ / "run.ckpt";
+  write_checkpoint(path, c);
+  std::string bytes = read_bytes(path);
+  put_u64(bytes, particle_count_offset(c), c.particle_count + 1);
+  reseal(bytes);  // a well-formed file whose arrays disagree with its particle count
+  write_bytes(path, bytes);
+  expect_rejected(path, "particle_count");
+}
+
+TEST(CheckpointFnv, MatchesReferenceVectors) {
+  const auto hash = [](std::string_view s) { return fnv1a64(std::as_bytes(std::span<const char>(s))); };
+  EXPECT_EQ(hash(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(hash("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(hash("foobar"), 0x85944171f73967e8ULL);
+}
+
+TEST(CheckpointLayoutHash, ChangesWhenOneCoordinateMovesOneUlp) {
+  const std::vector<double> x0 = {0.0, 0.25, 0.5, 1.0};
+  const std::vector<double> y0 = {0.0, 0.125, -0.5, 3.0};
+  const std::vector<int> kind0 = {0, 0, 1, 2};
+  const auto h0 = particle_layout_hash(x0, y0, kind0);
+  EXPECT_EQ(particle_layout_hash(x0, y0, kind0), h0);  // deterministic
+
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    for (double direction : {-1.0, 1.0}) {
+      auto x = x0;
+      x[i] = std::nextafter(x[i], direction * std::numeric_limits<double>::infinity());
+      EXPECT_NE(particle_layout_hash(x, y0, kind0), h0) << "x[" << i << "]";
+      auto y = y0;
+      y[i] = std::nextafter(y[i], direction * std::numeric_limits<double>::infinity());
+      EXPECT_NE(particle_layout_hash(x0, y, kind0), h0) << "y[" << i << "]";
+    }
+  }
+  auto kind = kind0;
+  kind[1] = 1;
+  EXPECT_NE(particle_layout_hash(x0, y0, kind), h0);
+  EXPECT_NE(particle_layout_hash(y0, x0, kind0), h0);  // x and y swapped
+  auto x = x0;
+  x[0] = -0.0;
+  EXPECT_NE(particle_layout_hash(x, y0, kind0), h0);
+}
+
+TEST(CheckpointLayoutHash, ParticleSetOverloadMatchesSpans) {
+  ParticleSet set;
+  set.add(0.1, 0.2, 0.01, ParticleKind::fluid);
+  set.add(0.3, 0.4, 0.01, ParticleKind::boundary);
+  set.add(0.5, 0.6, 0.01, ParticleKind::dummy);
+  const std::vector<int> kind = {0, 1, 2};
+  EXPECT_EQ(particle_layout_hash(set), particle_layout_hash(set.x, set.y, kind));
+}
+
+TEST(CheckpointLayoutHash, RejectsArraysOfDifferentLengths) {
+  const std::vector<double> x = {0.0, 1.0}, y = {0.0};
+  const std::vector<int> kind = {0, 0};
+  EXPECT_THROW((void)particle_layout_hash(x, y, kind), std::invalid_argument);
+}
