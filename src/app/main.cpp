@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("eisph ") + EISPH_VERSION);
   app.require_subcommand(1);
 
-  std::string case_file, out_dir;
+  std::string case_file, out_dir, restart;
   std::vector<std::string> overrides;
   auto* run = app.add_subcommand("run", "run a case to steady state or its end time");
   run->add_option("case", case_file, "case file (TOML)")->required();
@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   run->add_option("--set,-s", overrides, "override a case-file key, e.g. --set fluid.nu=0.0025")
       ->take_all()
       ->allow_extra_args(false);
+  run->add_option("--restart", restart, "start from a checkpoint written by an earlier run (DIR/checkpoint.bin)");
 
   try {
     app.parse(argc, argv);
@@ -41,7 +42,10 @@ int main(int argc, char** argv) {
   }
   try {
     const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / config.name : std::filesystem::path(out_dir);
-    return eisph::run_case(config, out);
+    return eisph::run_case(config, out, restart);
+  } catch (const eisph::RestartError& e) {
+    std::fprintf(stderr, "eisph: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "eisph: error: %s\n", e.what());
     return 1;

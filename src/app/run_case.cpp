@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/progress.hpp"
+#include "io/checkpoint.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_output.hpp"
 #include "operators/mls_interpolation.hpp"
@@ -81,11 +82,12 @@ struct RunRecord {
 
 class CaseRun {
  public:
-  CaseRun(const CaseConfig& config, fs::path out)
+  CaseRun(const CaseConfig& config, fs::path out, const fs::path& restart)
       : config_(config),
         out_(std::move(out)),
         solver_(config),
-        snapshots_(out_ / "fields", config.name),
+        restart_step_(restart.empty() ? -1 : restore(restart)),
+        snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
         kinds_(solver_.particles().size()) {
     const auto& particles = solver_.particles();
     std::transform(particles.kind.begin(), particles.kind.end(), kinds_.begin(),
@@ -110,10 +112,12 @@ class CaseRun {
     progress.message(fmt::format("  projection {}, dummy velocity rule {}, writing to {}", to_string(c.solver.projection),
                                  to_string(c.solver.dummy_velocity), out_.string()));
 
+    if (restart_step_ >= 0)
+      progress.message(fmt::format("  restarted from step {}, t = {:.6g} s", restart_step_, solver_.state().time));
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     write_snapshot(solver_.state());
-    double next_snapshot = c.output.snapshot_interval;
+    double next_snapshot = (std::floor(solver_.state().time / c.output.snapshot_interval + 1e-9) + 1) * c.output.snapshot_interval;
     FlowState last_good = solver_.state();
     const double blowup_speed = c.output.blowup_factor * solver_.reference_velocity();
     int status = run_ok;
@@ -174,7 +178,7 @@ class CaseRun {
     write_summary(final_state, wall);
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
                                  record_.status, final_state.step, final_state.time, wall,
-                                 1e3 * solver_.phase_times().total() / static_cast<double>(std::max(1L, solver_.state().step)),
+                                 1e3 * solver_.phase_times().total() / steps_taken(),
                                  out_.string()));
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
@@ -182,6 +186,11 @@ class CaseRun {
   }
 
  private:
+  // Steps taken by this run (a restarted run started at restart_step_).
+  double steps_taken() const {
+    return static_cast<double>(std::max(1L, solver_.state().step - std::max(0L, restart_step_)));
+  }
+
   void record(const StepResult& r) {
     record_.last_residual = r.steady_residual;
     record_.poisson_iterations_total += r.poisson.iterations;
@@ -190,13 +199,34 @@ class CaseRun {
     record_.incompatible_max = std::max(record_.incompatible_max, r.poisson.incompatible);
   }
 
+  // A VTK snapshot and the restart checkpoint of the same state.
   void write_snapshot(const FlowState& s) {
     const auto& particles = solver_.particles();
     if (snapshots_.count() > 0 && s.step == last_snapshot_step_) return;
-    snapshots_.write(s.time, {particles.x, particles.y, {s.u.data(), static_cast<std::size_t>(s.u.size())},
-                              {s.v.data(), static_cast<std::size_t>(s.v.size())},
-                              {s.p.data(), static_cast<std::size_t>(s.p.size())}, particles.volume, kinds_});
+    const auto view = [](const Eigen::VectorXd& f) { return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())); };
+    snapshots_.write(s.time, {particles.x, particles.y, view(s.u), view(s.v), view(s.p), particles.volume, kinds_});
+    const auto values = [](const Eigen::VectorXd& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
+    write_checkpoint(out_ / "checkpoint.bin", {config_.name, particles.size(), particle_layout_hash(particles), solver_.dt(),
+                                               s.step, s.time, values(s.u), values(s.v), values(s.p)});
     last_snapshot_step_ = s.step;
+  }
+
+  // Loads a checkpoint into the solver; returns its step. Throws RestartError.
+  long restore(const fs::path& file) {
+    Checkpoint c;
+    try {
+      c = read_checkpoint(file);
+    } catch (const std::runtime_error& e) {
+      throw RestartError(e.what());
+    }
+    const auto& particles = solver_.particles();
+    if (c.particle_count != particles.size() || c.layout_hash != particle_layout_hash(particles))
+      throw RestartError(fmt::format("checkpoint '{}' (case '{}', {} particles) belongs to another particle distribution "
+                                     "than case '{}' ({} particles)",
+                                     file.string(), c.case_name, c.particle_count, config_.name, particles.size()));
+    const auto vec = [](const std::vector<double>& f) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()))); };
+    solver_.set_state({vec(c.u), vec(c.v), vec(c.p), c.time, c.step});
+    return c.step;
   }
 
   void write_profiles(const FlowState& s) const {
@@ -206,7 +236,7 @@ class CaseRun {
   void write_summary(const FlowState& s, double wall_seconds) const {
     const auto& particles = solver_.particles();
     const auto& times = solver_.phase_times();
-    const double steps = static_cast<double>(std::max(1L, solver_.state().step));
+    const double steps = steps_taken();
     const auto count = [&](ParticleKind k) { return particles.count(k); };
     json summary = {
         {"case", config_.name},
@@ -221,6 +251,7 @@ class CaseRun {
         {"neighbour_pairs", solver_.neighbour_pairs()},
         {"dt", solver_.dt()},
         {"steps", s.step},
+        {"restarted_from_step", restart_step_},
         {"simulated_time", s.time},
         {"steady", record_.steady},
         {"steady_step", record_.steady_step},
@@ -260,6 +291,7 @@ class CaseRun {
   const CaseConfig& config_;
   fs::path out_;
   EisphSolver solver_;
+  long restart_step_;
   SnapshotSeries snapshots_;
   std::vector<int> kinds_;
   std::vector<LineProbe> probes_;
@@ -269,8 +301,8 @@ class CaseRun {
 
 }  // namespace
 
-int run_case(const CaseConfig& config, const std::filesystem::path& out_dir) {
-  CaseRun run(config, out_dir);
+int run_case(const CaseConfig& config, const std::filesystem::path& out_dir, const std::filesystem::path& restart) {
+  CaseRun run(config, out_dir, restart);
   return run.run();
 }
 

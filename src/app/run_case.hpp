@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "case/case_config.hpp"
 
@@ -16,7 +17,17 @@ enum RunStatus : int {
 
 // Runs `config`, writing everything into `out_dir` (created):
 //   summary.json, profiles/{vertical,horizontal}_centerline.csv,
-//   fields/<case>.pvd with fields/<case>_NNNNNN.vtu snapshots.
-int run_case(const CaseConfig& config, const std::filesystem::path& out_dir);
+//   fields/<case>.pvd with fields/<case>_NNNNNN.vtu snapshots, and
+//   checkpoint.bin (the state at the last snapshot, for --restart).
+// `restart`: a checkpoint to start from (empty: start from rest). A restarted
+// run numbers its snapshots in a series of its own, <case>_from<step>.pvd.
+int run_case(const CaseConfig& config, const std::filesystem::path& out_dir,
+             const std::filesystem::path& restart = {});
+
+// Thrown when a restart checkpoint does not fit the case (exit status 2).
+class RestartError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace eisph
