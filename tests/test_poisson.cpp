@@ -32,6 +32,7 @@ struct CavitySystem {
   ParticleSet particles;
   std::vector<int> unknowns;  // particle of each unknown
   PoissonSolver::Matrix A;    // unknowns x unknowns
+  PoissonSolver::Matrix A_s;  // its couplings among unknowns alone
   Eigen::VectorXd weights;    // fluid volumes, normalised (the zero-mean condition)
 };
 
@@ -44,17 +45,9 @@ CavitySystem cavity_system(int n) {
   const NeighbourPairs pairs = find_neighbour_pairs(p, kernel);
   const SparseMatrix laplacian = build_laplacian(p, pairs, config.kernel.eta_over_h * kernel.h());
   const WallBoundary boundary(p, config.solver.dummy_velocity);
-  // As make_poisson_solver (src/solver/eisph_solver.cpp):
-  const SparseMatrix rows = boundary.unknown_rows() * laplacian;
-  PoissonSolver::Matrix A = (rows * boundary.pressure_prolongation()).pruned();
-  const auto& unknowns = boundary.unknown_particles();
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
-  for (std::size_t k = 0; k < unknowns.size(); ++k) {
-    const auto a = static_cast<std::size_t>(unknowns[k]);
-    if (p.kind[a] == ParticleKind::fluid) w[static_cast<Eigen::Index>(k)] = p.volume[a];
-  }
-  w /= w.sum();
-  return {std::move(p), unknowns, std::move(A), std::move(w)};
+  PressureSystem system = fold_pressure_system(laplacian, boundary, p);
+  const std::vector<int> unknowns = boundary.unknown_particles();
+  return {std::move(p), unknowns, std::move(system.A), std::move(system.A_s), std::move(system.mean_weights)};
 }
 
 CaseConfig::Solver settings(PressureSolver which) {
@@ -123,7 +116,7 @@ TEST_F(PoissonNonsingular, DirectAndBicgstabSolveAShiftedSystem) {
   const Eigen::VectorXd b = B * q_exact;
   for (const auto which : {PressureSolver::direct, PressureSolver::bicgstab}) {
     SCOPED_TRACE(name_of(which));
-    PoissonSolver solver(B, settings(which), Eigen::VectorXd());
+    PoissonSolver solver(B, B, settings(which), Eigen::VectorXd());
     EXPECT_FALSE(solver.singular());
     Eigen::VectorXd q;
     const PoissonSolveStats stats = solver.solve(b, q);
@@ -143,21 +136,13 @@ TEST_F(PoissonNonsingular, DirectAndBicgstabSolveAShiftedSystem) {
   }
 }
 
-TEST_F(PoissonNonsingular, CgOnTheNonsymmetricMatrixReportsWhatItDid) {
+TEST_F(PoissonNonsingular, CgRefusesANonsymmetricMatrix) {
+  // CG needs a symmetric A_s; the folded A is not one.
   const auto& S = sys();
-  const PoissonSolver::Matrix B = S.A - identity(S.A.rows());
-  const Eigen::VectorXd q_exact = some_vector(B.rows());
-  const CaseConfig::Solver s = settings(PressureSolver::cg);
-  PoissonSolver solver(B, s, Eigen::VectorXd());
-  Eigen::VectorXd q;
-  const PoissonSolveStats stats = solver.solve(B * q_exact, q);
-  std::printf("cg on A - I (nonsymmetric): %d iterations, residual %.3e, error %.3e\n", stats.iterations,
-              stats.residual, (q - q_exact).norm() / q_exact.norm());
-  // CG assumes symmetry, so no accuracy is asserted; only that it ran and reports a number.
-  EXPECT_GE(stats.iterations, 1);
-  EXPECT_LE(stats.iterations, s.max_iterations);
-  EXPECT_TRUE(std::isfinite(stats.residual));
-  EXPECT_TRUE(q.allFinite());
+  EXPECT_THROW(PoissonSolver(S.A, S.A, settings(PressureSolver::cg), S.weights), std::invalid_argument);
+  // The couplings among unknowns alone are symmetric on a uniform lattice.
+  const PoissonSolver::Matrix At = S.A_s.transpose();
+  EXPECT_LT((S.A_s - At).norm(), 1e-14 * S.A_s.norm());
 }
 
 TEST_F(PoissonNonsingular, CgSolvesTheSymmetrisedSystem) {
@@ -168,7 +153,7 @@ TEST_F(PoissonNonsingular, CgSolvesTheSymmetrisedSystem) {
   const PoissonSolver::Matrix B = 0.5 * (S.A + At) - identity(S.A.rows());
   const Eigen::VectorXd q_exact = some_vector(B.rows());
   const CaseConfig::Solver s = settings(PressureSolver::cg);
-  PoissonSolver solver(B, s, Eigen::VectorXd());
+  PoissonSolver solver(B, B, s, Eigen::VectorXd());
   Eigen::VectorXd q;
   const PoissonSolveStats stats = solver.solve(B * q_exact, q);
   // Relative residual 1e-12, cond ~1e4: error < 1e-8.
@@ -187,7 +172,7 @@ TEST_F(PoissonSingular, ClosedCavityRemovesTheIncompatiblePartAndFixesTheMean) {
   for (const auto which : {PressureSolver::direct, PressureSolver::bicgstab}) {
     for (const double c : {0.0, 50.0, -3.0}) {
       SCOPED_TRACE(std::string(name_of(which)) + ", c = " + std::to_string(c));
-      PoissonSolver solver(S.A, settings(which), S.weights);
+      PoissonSolver solver(S.A, S.A, settings(which), S.weights);
       EXPECT_TRUE(solver.singular());
       const Eigen::VectorXd b = Aq + Eigen::VectorXd::Constant(Aq.size(), c);
       Eigen::VectorXd q;
@@ -213,32 +198,38 @@ TEST_F(PoissonSingular, ClosedCavityRemovesTheIncompatiblePartAndFixesTheMean) {
   }
 }
 
-TEST_F(PoissonSingular, CgOnTheClosedCavityReportsWhatItDid) {
+TEST_F(PoissonSingular, CgWithLaggedDummiesConvergesToTheDirectSolution) {
+  // cg solves A_s q = b - (A - A_s) q_prev: repeated with the same b (as in a
+  // steady state) it is a fixed-point iteration whose limit is the direct
+  // solution of A q = b (compatible part), with zero mean.
   const auto& S = sys();
   const Eigen::VectorXd q_star = some_vector(S.A.rows());
   const Eigen::VectorXd b = S.A * q_star + Eigen::VectorXd::Constant(S.A.rows(), 50.0);
-  const CaseConfig::Solver s = settings(PressureSolver::cg);
-  PoissonSolver solver(S.A, s, S.weights);
-  Eigen::VectorXd q;
-  const PoissonSolveStats stats = solver.solve(b, q);
+  PoissonSolver cg(S.A, S.A_s, settings(PressureSolver::cg), S.weights);
   const Eigen::VectorXd expected = q_star - Eigen::VectorXd::Constant(q_star.size(), S.weights.dot(q_star));
-  std::printf("cg on the singular cavity matrix: %d iterations, residual %.3e, error %.3e\n", stats.iterations,
-              stats.residual, (q - expected).norm() / expected.norm());
-  // Backend-independent parts: the incompatible part and the zero mean.
-  const double expected_incompatible = 50.0 * std::sqrt(static_cast<double>(b.size())) / b.norm();
-  EXPECT_NEAR(stats.incompatible, expected_incompatible, 1e-10 * expected_incompatible);
-  EXPECT_NEAR(S.weights.dot(q), 0.0, 1e-13 * std::max(1.0, q.cwiseAbs().maxCoeff()));
-  EXPECT_GE(stats.iterations, 1);
-  EXPECT_LE(stats.iterations, s.max_iterations);
-  EXPECT_TRUE(std::isfinite(stats.residual));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(b.size());
+  std::vector<double> error;
+  for (int sweep = 0; sweep < 600; ++sweep) {
+    const PoissonSolveStats stats = cg.solve(b, q);
+    EXPECT_NEAR(S.weights.dot(q), 0.0, 1e-12);
+    if (sweep == 0) {
+      EXPECT_GE(stats.iterations, 1);  // later ones start converged
+    }
+    error.push_back((q - expected).norm() / expected.norm());
+  }
+  std::printf("lagged cg: error after 1, 100, 600 solves: %.3e %.3e %.3e\n", error[0], error[99], error[599]);
+  // The lag contracts by about 0.95 per solve (measured on a 30 x 30 cavity):
+  // 600 solves reduce the error by well over 1e-6.
+  EXPECT_LT(error[599], 1e-6 * error[0]);
+  EXPECT_LT(error[599], 1e-6);
 }
 
 TEST(PoissonSolverSetup, RejectsBadInput) {
   const CaseConfig::Solver s = settings(PressureSolver::direct);
   PoissonSolver::Matrix rect(3, 4);
-  EXPECT_THROW(PoissonSolver(rect, s, Eigen::VectorXd()), std::invalid_argument);
-  EXPECT_THROW(PoissonSolver(PoissonSolver::Matrix(0, 0), s, Eigen::VectorXd()), std::invalid_argument);
-  EXPECT_THROW(PoissonSolver(identity(3), s, Eigen::VectorXd::Ones(2)), std::invalid_argument);
+  EXPECT_THROW(PoissonSolver(rect, rect, s, Eigen::VectorXd()), std::invalid_argument);
+  EXPECT_THROW(PoissonSolver(PoissonSolver::Matrix(0, 0), PoissonSolver::Matrix(0, 0), s, Eigen::VectorXd()), std::invalid_argument);
+  EXPECT_THROW(PoissonSolver(identity(3), identity(3), s, Eigen::VectorXd::Ones(2)), std::invalid_argument);
 }
 
 // Manufactured solution p = cos(pi x) cos(pi y) on the unit cavity:
@@ -258,7 +249,7 @@ ManufacturedError manufactured_error(int n, PressureSolver which) {
     b[k] = -2 * std::numbers::pi * std::numbers::pi * exact[k];
   }
   exact.array() -= S.weights.dot(exact);
-  PoissonSolver solver(S.A, settings(which), S.weights);
+  PoissonSolver solver(S.A, S.A, settings(which), S.weights);
   Eigen::VectorXd q;
   solver.solve(b, q);
   ManufacturedError e;

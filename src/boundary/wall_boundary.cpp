@@ -99,4 +99,20 @@ void WallBoundary::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const 
   }
 }
 
+PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const WallBoundary& boundary,
+                                    const ParticleSet& particles) {
+  const SparseMatrix rows = boundary.unknown_rows() * laplacian;
+  PressureSystem system;
+  system.A = (rows * boundary.pressure_prolongation()).pruned();
+  system.A_s = (rows * SparseMatrix(boundary.unknown_rows().transpose())).pruned();
+  const auto& unknowns = boundary.unknown_particles();
+  system.mean_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    const auto a = static_cast<std::size_t>(unknowns[k]);
+    if (particles.kind[a] == ParticleKind::fluid) system.mean_weights[static_cast<Eigen::Index>(k)] = particles.volume[a];
+  }
+  system.mean_weights /= system.mean_weights.sum();
+  return system;
+}
+
 }  // namespace eisph

@@ -18,6 +18,21 @@
 
 namespace eisph {
 
+class WallBoundary;
+
+// The pressure Poisson matrix on the unknowns (fluid and boundary particles)
+// and what its solvers need:
+//   A = S L P       the dummies' columns folded onto their linked boundary particles
+//   A_s = S L S^T   the couplings among unknowns alone (symmetric for equal volumes)
+//   mean_weights    volume-weighted fluid indicator summing to 1: with walls
+//                   all round, p is fixed by zero mean over the fluid
+struct PressureSystem {
+  Eigen::SparseMatrix<double> A, A_s;
+  Eigen::VectorXd mean_weights;
+};
+PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const WallBoundary& boundary,
+                                    const ParticleSet& particles);
+
 class WallBoundary {
  public:
   WallBoundary(const ParticleSet& particles, DummyVelocityRule rule);

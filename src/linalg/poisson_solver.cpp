@@ -82,18 +82,26 @@ Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
 
 }  // namespace
 
-PoissonSolver::PoissonSolver(Matrix A, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights)
+PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights)
     : A_(std::move(A)), mean_weights_(std::move(mean_weights)) {
   const auto start = std::chrono::steady_clock::now();
   if (A_.rows() != A_.cols() || A_.rows() == 0) throw std::invalid_argument("pressure solver: A must be square");
   const bool is_cg = settings.pressure_solver == PressureSolver::cg;
   Matrix system = A_;
+  if (is_cg) {
+    if (A_s.rows() != A_.rows() || A_s.cols() != A_.cols()) throw std::invalid_argument("pressure solver: A_s shape");
+    const Matrix skew = A_s - Matrix(A_s.transpose());
+    if (skew.norm() > 1e-12 * A_s.norm())
+      throw std::invalid_argument("pressure solver: cg needs a symmetric A_s (asymmetry " +
+                                  std::to_string(skew.norm() / A_s.norm()) + "); use direct or bicgstab");
+    lagged_ = (A_ - A_s).pruned();
+    system = std::move(A_s);  // nonsingular: the dummies' couplings are on the right-hand side
+  }
   if (singular()) {
     if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
     mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
     left_null_ = left_null_vector(A_, pinned_);
     left_null_ /= left_null_.sum();  // y.1 = 1
-    // CG keeps the singular (semi-definite) matrix: pinning would break its symmetry.
     row_pinned_ = !is_cg;
     if (row_pinned_) system = pin_row(A_, pinned_);
   }
@@ -121,14 +129,11 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
     const double incompatible = left_null_.dot(b);  // y.b with y.1 = 1
     b.array() -= incompatible;
     stats.incompatible = std::abs(incompatible) * std::sqrt(static_cast<double>(b.size())) / b_norm;
-    const double kept = b[pinned_];
-    if (row_pinned_) b[pinned_] = 0.0;
-    stats.iterations = impl_->solve(b, q);
-    b[pinned_] = kept;
-    q.array() -= mean_weights_.dot(q);
-  } else {
-    stats.iterations = impl_->solve(b, q);
   }
+  Eigen::VectorXd system_b = lagged_.size() > 0 ? Eigen::VectorXd(b - lagged_ * q) : b;
+  if (row_pinned_) system_b[pinned_] = 0.0;
+  stats.iterations = impl_->solve(system_b, q);
+  if (singular()) q.array() -= mean_weights_.dot(q);
   stats.residual = (A_ * q - b).norm() / b.norm();
   if (!q.allFinite()) throw std::runtime_error("pressure solver: non-finite solution");
   return stats;

@@ -6,9 +6,16 @@
 // general matrices:
 //   direct    sparse LU (Eigen::SparseLU, COLAMD ordering), factorised once;
 //   bicgstab  BiCGSTAB with an incomplete LU (ILUT) built once;
-//   cg        the paper's conjugate gradient (diagonal preconditioner) on -A.
-//             CG assumes symmetry; on this matrix it is offered for
-//             reproduction only and its iteration counts say how it copes.
+//   cg        the paper's conjugate gradient (diagonal preconditioner). CG
+//             needs a symmetric matrix, so it solves with the symmetric part
+//             A_s (the couplings among fluid and boundary particles, S L S^T,
+//             symmetric for equal volumes) and takes the dummy couplings
+//             A - A_s from the previous solution (the incoming guess q):
+//               A_s q = b - (A - A_s) q_prev,
+//             an explicit update of the dummies' pressure, as SPH codes with
+//             ghost particles do. Its fixed point is A q = b, so the steady
+//             state is the direct solver's; transients differ, and the
+//             residual it reports is that of the full A (it includes the lag).
 //
 // Closed domains (no pressure outlet): A 1 = 0, so p is fixed only up to a
 // constant, and b has a part no pressure can balance (the discrete net flux
@@ -40,9 +47,10 @@ class PoissonSolverBackend;
 class PoissonSolver {
  public:
   using Matrix = Eigen::SparseMatrix<double>;  // column-major, as Eigen's factorisations want
+  // A_s: the symmetric part used by cg (ignored by the others).
   // mean_weights: empty when A is nonsingular (a pressure boundary exists);
   // otherwise the weights of the zero-mean condition (sum to 1).
-  PoissonSolver(Matrix A, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights);
+  PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights);
   ~PoissonSolver();
   PoissonSolver(PoissonSolver&&) noexcept;
   PoissonSolver& operator=(PoissonSolver&&) noexcept;
@@ -55,6 +63,7 @@ class PoissonSolver {
 
  private:
   Matrix A_;
+  Matrix lagged_;  // cg: A - A_s, applied to the previous solution
   Eigen::VectorXd mean_weights_, left_null_;
   int pinned_ = -1;         // the unknown whose row is pinned (singular A)
   bool row_pinned_ = false;  // the backend solves with that row replaced by q_k = 0

@@ -21,22 +21,11 @@ ParticleSet make_particles(const CaseConfig& c) {
                       c.cavity.lid_corners == LidCorners::lid});
 }
 
-// The pressure Poisson matrix on the unknowns (fluid and boundary particles):
-// A = S L P, the dummies' columns folded onto their linked boundary particles.
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const WallBoundary& boundary,
                                   const ParticleSet& particles, const CaseConfig::Solver& settings) {
-  const SparseMatrix rows = boundary.unknown_rows() * laplacian;
-  PoissonSolver::Matrix A = (rows * boundary.pressure_prolongation()).pruned();
-  // A closed cavity has no pressure boundary: p is fixed up to a constant,
-  // chosen as zero mean over the fluid particles (volume-weighted).
-  const auto& unknowns = boundary.unknown_particles();
-  Eigen::VectorXd mean_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
-  for (std::size_t k = 0; k < unknowns.size(); ++k) {
-    const auto a = static_cast<std::size_t>(unknowns[k]);
-    if (particles.kind[a] == ParticleKind::fluid) mean_weights[static_cast<Eigen::Index>(k)] = particles.volume[a];
-  }
-  mean_weights /= mean_weights.sum();
-  return PoissonSolver(std::move(A), settings, std::move(mean_weights));
+  PressureSystem system = fold_pressure_system(laplacian, boundary, particles);
+  // The cavity is closed (no pressure boundary): p is fixed up to a constant.
+  return PoissonSolver(std::move(system.A), std::move(system.A_s), settings, std::move(system.mean_weights));
 }
 
 }  // namespace
