@@ -112,8 +112,8 @@ TEST_F(CaseReaderTypes, EveryEnumWordIsRead) {
   EXPECT_EQ(read_case(file, {"solver.pressure_solver=cg"}).solver.pressure_solver, PressureSolver::cg);
   EXPECT_EQ(read_case(file, {"solver.pressure_solver=direct"}).solver.pressure_solver,
             PressureSolver::direct);
-  EXPECT_EQ(read_case(file, {"solver.projection=incremental"}).solver.projection,
-            ProjectionScheme::incremental);
+  EXPECT_EQ(read_case(file, {"solver.projection=stabilised"}).solver.projection,
+            ProjectionScheme::stabilised);
   EXPECT_EQ(read_case(file, {"solver.dummy_velocity=mirror"}).solver.dummy_velocity,
             DummyVelocityRule::mirror);
   EXPECT_EQ(read_case(file, {"cavity.lid_corners=wall"}).cavity.lid_corners, LidCorners::wall);

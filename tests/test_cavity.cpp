@@ -2,7 +2,9 @@
 // distribution, run to steady state, against Ghia, Ghia & Shin (1982).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -58,12 +60,13 @@ struct CavityResult {
   double l2_u, l2_v;
 };
 
-CavityResult run_cavity(DummyVelocityRule rule) {
+CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double courant = 0.2) {
   CaseConfig c;
   c.cavity.n = 30;
   c.fluid.nu = 0.01;  // Re = 100
+  c.time.courant = courant;
   c.solver.dummy_velocity = rule;
-  c.solver.projection = ProjectionScheme::nonincremental;
+  c.solver.projection = scheme;
   EisphSolver solver(c);
   StepResult r;
   while (solver.state().time < 60.0) {
@@ -76,21 +79,80 @@ CavityResult run_cavity(DummyVelocityRule rule) {
           l2_error(solver, read_ghia("v_horizontal_centerline.csv", 1), false)};
 }
 
-TEST(CavityRe100, ReachesSteadyStateCloseToGhia) {
-  const CavityResult mirror = run_cavity(DummyVelocityRule::mirror);
+// The default scheme: stabilised projection, mirror rule.
+TEST(CavityRe100, StabilisedReachesSteadyStateCloseToGhia) {
+  const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror);
+  ASSERT_TRUE(r.steady) << "not steady after " << r.steps << " steps";
+  // Measured 0.0119 (u) and 0.0212 (v) at 30 x 30 (0.0056 and 0.024 at
+  // 60 x 60, where Ghia's own tables are ~0.5 % / 3.6 % off a converged
+  // solution). Bounds: measured plus 25 %.
+  EXPECT_LT(r.l2_u, 0.015);
+  EXPECT_LT(r.l2_v, 0.0265);
+}
+
+// Its steady state does not depend on the time step.
+TEST(CavityRe100, StabilisedSteadyStateIndependentOfTimeStep) {
+  const CavityResult fine = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.2);
+  const CavityResult coarse = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.5);
+  ASSERT_TRUE(fine.steady && coarse.steady);
+  // Identical to 4 digits when measured; the steady stop (1e-5 in U^2/L per
+  // step) leaves differences of order 1e-5 in the profiles.
+  EXPECT_NEAR(fine.l2_u, coarse.l2_u, 2e-4);
+  EXPECT_NEAR(fine.l2_v, coarse.l2_v, 2e-4);
+}
+
+// The paper's scheme (non-incremental projection): the known hazards of
+// design.md, asserted so that a change to them is noticed.
+TEST(CavityRe100, PaperSchemeDependsOnTimeStepAndWallRule) {
+  const CavityResult mirror = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::mirror);
   ASSERT_TRUE(mirror.steady) << "not steady after " << mirror.steps << " steps";
-  // Measured 0.023 (u) and 0.127 (v) at 30 x 30 with the mirror rule; the
-  // 60 x 60 run gives 0.010 and 0.061, so these are O(dx) errors. Bounds: the
-  // measured values plus 25 %, tight enough to catch a broken operator or
-  // boundary rule (those move the errors by factors, not percent).
+  // Measured 0.023 (u) and 0.127 (v); bounds measured plus 25 %.
   EXPECT_LT(mirror.l2_u, 0.029);
   EXPECT_LT(mirror.l2_v, 0.16);
-  // The paper's copy rule is first order at walls: measured about twice the
-  // error of the mirror rule (0.052 and 0.275). Assert the ordering.
-  const CavityResult copy = run_cavity(DummyVelocityRule::copy);
+  // The copy rule is first order at walls: about twice the error (0.052, 0.275).
+  const CavityResult copy = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::copy);
   ASSERT_TRUE(copy.steady);
   EXPECT_GT(copy.l2_u, 1.5 * mirror.l2_u);
   EXPECT_GT(copy.l2_v, 1.5 * mirror.l2_v);
+  // Its steady state moves with dt: l2 v 0.127 at C_t = 0.2, 0.187 at 0.5.
+  const CavityResult large_dt = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::mirror, 0.5);
+  ASSERT_TRUE(large_dt.steady);
+  EXPECT_GT(large_dt.l2_v, 1.3 * mirror.l2_v);
+}
+
+// A few steps on a small cavity, cheap enough for the sanitizer build: every
+// field stays finite, the walls hold their velocity, p has zero fluid mean.
+TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
+  for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
+    CaseConfig c;
+    c.cavity.n = 12;
+    c.solver.projection = scheme;
+    EisphSolver solver(c);
+    for (int k = 0; k < 50; ++k) solver.step();
+    const auto& s = solver.state();
+    const auto& particles = solver.particles();
+    ASSERT_TRUE(s.u.allFinite() && s.v.allFinite() && s.p.allFinite());
+    double mean = 0, volume = 0, fluid_speed = 0;
+    for (std::size_t a = 0; a < particles.size(); ++a) {
+      const auto i = static_cast<Eigen::Index>(a);
+      if (particles.kind[a] == ParticleKind::boundary) {
+        EXPECT_EQ(s.u[i], particles.wall_u[a]);
+        EXPECT_EQ(s.v[i], particles.wall_v[a]);
+      }
+      if (particles.kind[a] == ParticleKind::fluid) {
+        mean += particles.volume[a] * s.p[i];
+        fluid_speed = std::max(fluid_speed, std::hypot(s.u[i], s.v[i]));
+        volume += particles.volume[a];
+      }
+    }
+    EXPECT_NEAR(mean / volume, 0.0, 1e-10 * s.p.cwiseAbs().maxCoeff());
+    // Driven by a lid at speed 1. The paper's scheme overshoots next to the
+    // lid corners after the impulsive start on this coarse lattice (measured
+    // 1.53 after 50 steps; the stabilised scheme 0.38);
+    // a blow-up grows without bound within these steps (cf. C_t = 1).
+    std::printf("scheme %d: max fluid speed after 50 steps %.3f\n", static_cast<int>(scheme), fluid_speed);
+    EXPECT_LT(fluid_speed, 2.0);
+  }
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ using nlohmann::json;
 std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
 
-const char* to_string(ProjectionScheme s) { return s == ProjectionScheme::incremental ? "incremental" : "nonincremental"; }
+const char* to_string(ProjectionScheme s) { return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental"; }
 const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
 const char* to_string(PressureSolver s) {
   switch (s) {
@@ -280,6 +280,7 @@ class CaseRun {
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
           {"courant", config_.time.courant},
+          {"pressure_stabilisation", config_.solver.pressure_stabilisation},
           {"h_over_dx", config_.kernel.h_over_dx},
           {"eta_over_h", config_.kernel.eta_over_h}}},
         {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},

@@ -81,10 +81,11 @@ WallBoundary::WallBoundary(const ParticleSet& particles, DummyVelocityRule rule)
   restriction_.setFromTriplets(t.begin(), t.end());
 }
 
-void WallBoundary::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const {
+template <bool homogeneous>
+void WallBoundary::apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const {
   for (std::size_t k = 0; k < boundary_.size(); ++k) {
-    u[boundary_[k]] = wall_u_[k];
-    v[boundary_[k]] = wall_v_[k];
+    u[boundary_[k]] = homogeneous ? 0.0 : wall_u_[k];
+    v[boundary_[k]] = homogeneous ? 0.0 : wall_v_[k];
   }
   for (std::size_t k = 0; k < dummy_.size(); ++k) {
     const int d = dummy_[k], l = dummy_link_[k];
@@ -98,6 +99,9 @@ void WallBoundary::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const 
     }
   }
 }
+
+void WallBoundary::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<false>(u, v); }
+void WallBoundary::apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<true>(u, v); }
 
 PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const WallBoundary& boundary,
                                     const ParticleSet& particles) {

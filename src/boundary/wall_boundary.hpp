@@ -47,10 +47,16 @@ class WallBoundary {
 
   // Boundary particles get the wall velocity, then dummies their rule's value.
   void apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+  // The same rule for a velocity correction (wall velocity 0): boundary
+  // particles 0, dummies 0 (copy) or -u(x_m) (mirror).
+  void apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
 
   DummyVelocityRule rule() const { return rule_; }
 
  private:
+  template <bool homogeneous>
+  void apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+
   DummyVelocityRule rule_;
   std::vector<int> boundary_;  // boundary particle indices
   std::vector<double> wall_u_, wall_v_;

@@ -18,8 +18,11 @@ enum class DummyVelocityRule {
 
 // Fractional-step variant.
 enum class ProjectionScheme {
-  nonincremental,  // the paper's: lap p = rho/dt div u*, u* without grad p
-  incremental,     // pressure increment: u* carries -grad p^n, lap dp = rho/dt div u*
+  nonincremental,  // the paper's: L p = rho/dt D u*, u* without grad p. Its steady
+                   // state has D u = dt/rho (L - D~G) p: it depends on dt.
+  stabilised,      // pressure increment with a fixed stabilisation time tau in
+                   // place of dt, and L p = 0 on the wall rows: steady state
+                   // independent of dt (default; see solver/eisph_solver.hpp)
 };
 
 // Linear solver for the pressure Poisson equation.
@@ -70,9 +73,11 @@ struct CaseConfig {
 
   // [solver]
   struct Solver {
-    ProjectionScheme projection = ProjectionScheme::nonincremental;
+    ProjectionScheme projection = ProjectionScheme::stabilised;
     DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
     PressureSolver pressure_solver = PressureSolver::direct;
+    // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
+    double pressure_stabilisation = 0.05;
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
     int max_iterations = 5000;  // for iterative solvers, >= 1
   } solver;

@@ -165,9 +165,11 @@ const std::vector<KeyDescriptor>& case_keys() {
       real_key("time.steady_tolerance", Interval::at_least(0),
                member(&C::time, &C::Time::steady_tolerance)),
 
+      real_key("solver.pressure_stabilisation", Interval::left_open(0, 1),
+               member(&C::solver, &C::Solver::pressure_stabilisation)),
       word_key<ProjectionScheme>("solver.projection",
                                  {{"nonincremental", ProjectionScheme::nonincremental},
-                                  {"incremental", ProjectionScheme::incremental}},
+                                  {"stabilised", ProjectionScheme::stabilised}},
                                  member(&C::solver, &C::Solver::projection)),
       word_key<DummyVelocityRule>(
           "solver.dummy_velocity",

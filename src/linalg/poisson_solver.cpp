@@ -101,7 +101,8 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& set
     if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
     mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
     left_null_ = left_null_vector(A_, pinned_);
-    left_null_ /= left_null_.sum();  // y.1 = 1
+    shift_ = Eigen::VectorXd::Ones(A_.rows());
+    left_null_ /= left_null_.dot(shift_);  // y.z = 1
     row_pinned_ = !is_cg;
     if (row_pinned_) system = pin_row(A_, pinned_);
   }
@@ -111,6 +112,15 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& set
     case PressureSolver::cg: impl_ = std::make_unique<KrylovBackend<Cg>>(system, settings, -1.0); break;
   }
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PoissonSolver::set_compatibility_shift(Eigen::VectorXd z) {
+  if (!singular()) return;
+  if (z.size() != A_.rows()) throw std::invalid_argument("pressure solver: compatibility shift size");
+  const double yz = left_null_.dot(z);
+  if (!(std::abs(yz) > 0)) throw std::invalid_argument("pressure solver: compatibility shift orthogonal to the null vector");
+  left_null_ /= yz;
+  shift_ = std::move(z);
 }
 
 PoissonSolver::~PoissonSolver() = default;
@@ -126,9 +136,9 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
     return stats;
   }
   if (singular()) {
-    const double incompatible = left_null_.dot(b);  // y.b with y.1 = 1
-    b.array() -= incompatible;
-    stats.incompatible = std::abs(incompatible) * std::sqrt(static_cast<double>(b.size())) / b_norm;
+    const double incompatible = left_null_.dot(b);  // y.b with y.z = 1
+    b -= incompatible * shift_;
+    stats.incompatible = std::abs(incompatible) * shift_.norm() / b_norm;
   }
   Eigen::VectorXd system_b = lagged_.size() > 0 ? Eigen::VectorXd(b - lagged_ * q) : b;
   if (row_pinned_) system_b[pinned_] = 0.0;

@@ -58,13 +58,17 @@ class PoissonSolver {
   // q: initial guess in (iterative solvers), solution out.
   PoissonSolveStats solve(Eigen::VectorXd b, Eigen::VectorXd& q);
 
+  // Closed domains: the direction z along which the incompatible part is
+  // removed, b <- b - (y.b / y.z) z (default z = 1). Needs y.z != 0.
+  void set_compatibility_shift(Eigen::VectorXd z);
+
   double setup_seconds() const { return setup_seconds_; }
   bool singular() const { return mean_weights_.size() > 0; }
 
  private:
   Matrix A_;
   Matrix lagged_;  // cg: A - A_s, applied to the previous solution
-  Eigen::VectorXd mean_weights_, left_null_;
+  Eigen::VectorXd mean_weights_, left_null_, shift_;
   int pinned_ = -1;         // the unknown whose row is pinned (singular A)
   bool row_pinned_ = false;  // the backend solves with that row replaced by q_k = 0
   std::unique_ptr<PoissonSolverBackend> impl_;

@@ -1,5 +1,6 @@
 #include "solver/eisph_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -54,6 +55,21 @@ EisphSolver::EisphSolver(const CaseConfig& config)
   state_.v = Eigen::VectorXd::Zero(n);
   state_.p = Eigen::VectorXd::Zero(n);
   boundary_.apply_velocity(state_.u, state_.v);  // fluid at rest, walls moving from t = 0
+  const auto& unknowns = boundary_.unknown_particles();
+  wall_rows_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k)
+    if (particles_.kind[static_cast<std::size_t>(unknowns[k])] == ParticleKind::boundary)
+      wall_rows_[static_cast<Eigen::Index>(k)] = 1.0;
+  fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
+  if (config.solver.projection == ProjectionScheme::stabilised) {
+    const double t_ref = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
+    tau_ = config.solver.pressure_stabilisation * t_ref;
+    omega_ = std::min(1.0, dt_ / tau_);
+    // The closed cavity's incompatible part is removed along z = 1 on fluid
+    // rows and dt/t_ref on wall rows: the fluid rows carry 1/dt and the wall
+    // rows do not, so this keeps the steady state free of dt.
+    poisson_.set_compatibility_shift(fluid_rows_ + (dt_ / t_ref) * wall_rows_);
+  }
   setup_seconds_ = poisson_.setup_seconds() + seconds_since(start);
 }
 
@@ -66,29 +82,32 @@ void EisphSolver::set_state(FlowState state) {
 StepResult EisphSolver::step() {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  const bool incremental = config_.solver.projection == ProjectionScheme::incremental;
+  const bool stabilised = config_.solver.projection == ProjectionScheme::stabilised;
   StepResult result;
 
   // 1. Predictor, explicit (eqs. 18, 19):
-  //    u* = u^n + dt [ nu L u^n - div(u^n u^n) + F  (- G p^n / rho, incremental) ]
+  //    u* = u^n + dt [ nu L u^n - div(u^n u^n) + F ]   (stabilised: - dt/rho G p^n)
   auto start = Clock::now();
   u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
   v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
-  if (incremental) {
-    u_star_ -= (dt_ / rho_) * (gradient_.x * state_.p);
-    v_star_ -= (dt_ / rho_) * (gradient_.y * state_.p);
+  if (stabilised) {
+    grad_px_ = gradient_.x * state_.p;
+    grad_py_ = gradient_.y * state_.p;
+    u_star_ -= (dt_ / rho_) * grad_px_;
+    v_star_ -= (dt_ / rho_) * grad_py_;
   }
   boundary_.apply_velocity(u_star_, v_star_);  // walls hold u_wall; dummies by their rule
   times_.predictor += seconds_since(start);
 
-  // 2. Pressure Poisson equation on fluid and boundary particles:
-  //    L q = rho/dt D u*,  q = p^{n+1} (paper) or p^{n+1} - p^n (incremental)
+  // 2. Pressure Poisson equation on fluid and boundary particles, A q = rhs:
+  //    paper       q = p^{n+1}:        A q = rho/dt D u*
+  //    stabilised  q = p^{n+1} - p^n:  see add_stabilised_source()
   start = Clock::now();
   rhs_ = (rho_ / dt_) * (boundary_.unknown_rows() * (divergence_.x * u_star_ + divergence_.y * v_star_));
+  if (stabilised) add_stabilised_source(rhs_);
   times_.poisson_rhs += seconds_since(start);
   start = Clock::now();
-  if (!incremental && q_.size() == 0) q_ = boundary_.unknown_rows() * state_.p;
-  if (incremental) q_.setZero(rhs_.size());
+  if (q_.size() == 0) q_ = stabilised ? Eigen::VectorXd::Zero(rhs_.size()) : Eigen::VectorXd(boundary_.unknown_rows() * state_.p);
   result.poisson = poisson_.solve(rhs_, q_);
   times_.poisson_solve += seconds_since(start);
 
@@ -103,12 +122,37 @@ StepResult EisphSolver::step() {
   result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * fluid_mask_.array()).maxCoeff();
   state_.u = std::move(u_new);
   state_.v = std::move(v_new);
-  if (incremental) state_.p += q_all_;
+  if (stabilised) state_.p += q_all_;
   else state_.p = q_all_;
   state_.time += dt_;
   ++state_.step;
   times_.projection += seconds_since(start);
   return result;
+}
+
+// The stabilised projection. With Q = L - D~G (D~ = D with the dummies'
+// velocity rule, so D~G is the divergence of the pressure-gradient
+// correction as the projection applies it), the increment q = p^{n+1} - p^n
+// solves
+//   fluid rows  A q = omega [ rho/dt D u* - tau/dt Q p^n ]
+//   wall rows   A q = omega [ - L p^n ]
+// At steady state (q = 0) this gives, whatever dt is,
+//   rho (grad p) = the predictor's forces,  D u = tau/rho Q p  on fluid rows,
+//   L p = 0 on wall rows,
+// i.e. the paper's steady state with the fixed time tau in place of dt, and
+// a homogeneous Neumann-like condition for p at walls. The paper's wall rows
+// (D u = 0 at wall particles, where the lid corners make it inconsistent)
+// are what makes the plain incremental scheme drift. tau is a fraction of
+// the time-step scale of eq. 22, so the stabilisation D u = tau/rho Q p
+// vanishes with h (pressure stabilisation in the sense of Brezzi-Pitkaranta).
+// omega = min(1, dt/tau) under-relaxes when dt < tau (the increment is
+// unstable for tau > 2 dt without it).
+void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs) {
+  const Eigen::VectorXd lp = boundary_.unknown_rows() * (laplacian_ * state_.p);  // L p^n (dummies hold P q)
+  boundary_.apply_homogeneous(grad_px_, grad_py_);                                // B G p^n
+  const Eigen::VectorXd dgp = boundary_.unknown_rows() * (divergence_.x * grad_px_ + divergence_.y * grad_py_);
+  rhs -= (tau_ / dt_) * (lp - dgp);
+  rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));
 }
 
 }  // namespace eisph

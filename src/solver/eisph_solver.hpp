@@ -65,13 +65,17 @@ class EisphSolver {
   SparseMatrix laplacian_;                // L (eqs. 19, 20)
   WallBoundary boundary_;
   PoissonSolver poisson_;                 // A = S L P, fixed
+  void add_stabilised_source(Eigen::VectorXd& rhs);
+
   double dt_, u_ref_, l_ref_, rho_, nu_;
+  double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt/tau)
+  Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd fluid_mask_;            // 1 on fluid particles
   FlowState state_;
   PhaseTimes times_;
   double setup_seconds_ = 0;
   // work vectors, reused every step
-  Eigen::VectorXd u_star_, v_star_, rhs_, q_, q_all_;
+  Eigen::VectorXd u_star_, v_star_, rhs_, q_, q_all_, grad_px_, grad_py_;
 };
 
 }  // namespace eisph
