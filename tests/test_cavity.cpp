@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,7 +24,10 @@ struct Table {
 
 // One Re column of a Ghia table (column 1 is Re = 100).
 Table read_ghia(const std::string& file, int column) {
-  const std::string path = std::string(EISPH_SOURCE_DIR) + "/../shared/reference/ghia1982/" + file;
+  // shared/ sits beside the checkout (as in CI); EISPH_SHARED overrides.
+  const char* shared = std::getenv("EISPH_SHARED");
+  const std::string root = shared ? std::string(shared) : std::string(EISPH_SOURCE_DIR) + "/../shared";
+  const std::string path = root + "/reference/ghia1982/" + file;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   Table t;
