@@ -14,13 +14,15 @@ namespace {
 
 using namespace eisph;
 
-CaseConfig load(const std::string& name, const std::string& solver) {
+// A shipped cavity case with the given pressure solver and projection scheme.
+CaseConfig load(const std::string& name, const std::string& solver, const std::string& projection = "stabilised") {
   return read_case(std::string(EISPH_SOURCE_DIR) + "/cases/cavity/" + name + ".toml",
-                   {"solver.pressure_solver=" + solver});
+                   {"solver.pressure_solver=" + solver, "solver.projection=" + projection});
 }
 
-void step(benchmark::State& state, const std::string& name, const std::string& solver) {
-  EisphSolver eisph(load(name, solver));
+void step(benchmark::State& state, const std::string& name, const std::string& solver,
+          const std::string& projection = "stabilised") {
+  EisphSolver eisph(load(name, solver, projection));
   for (int k = 0; k < 200; ++k) eisph.step();  // leave the impulsive start
   const PhaseTimes before = eisph.phase_times();
   for (auto _ : state) benchmark::DoNotOptimize(eisph.step());
@@ -44,7 +46,11 @@ void setup(benchmark::State& state, const std::string& name, const std::string& 
 }
 
 BENCHMARK_CAPTURE(step, Re1000_N110_direct, "re1000_n110", "direct")->Unit(benchmark::kMillisecond)->MinTime(3);
+BENCHMARK_CAPTURE(step, Re1000_N110_direct_paper_projection, "re1000_n110", "direct", "nonincremental")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3);
 BENCHMARK_CAPTURE(step, Re1000_N60_direct, "re1000_n60", "direct")->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK_CAPTURE(step, Re1000_N110_cg, "re1000_n110", "cg")->Unit(benchmark::kMillisecond)->MinTime(3);
 BENCHMARK_CAPTURE(step, Re1000_N110_bicgstab, "re1000_n110", "bicgstab")->Unit(benchmark::kMillisecond)->MinTime(3);
 BENCHMARK_CAPTURE(setup, Re1000_N110_direct, "re1000_n110", "direct")->Unit(benchmark::kMillisecond)->Iterations(3);
 

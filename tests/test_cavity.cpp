@@ -1,5 +1,7 @@
 // End to end: the shear-driven cavity at Re = 100 on a coarse 30 x 30
-// distribution, run to steady state, against Ghia, Ghia & Shin (1982).
+// distribution, run to steady state, against Ghia, Ghia & Shin (1982) and
+// the 256 x 256 finite-volume solution of shared/reference/fv (Ghia's own
+// tables are 0.5 % (u) and 3.6 % (v) off that converged solution at Re = 100).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,12 +24,13 @@ struct Table {
   std::vector<double> station, value;
 };
 
-// One Re column of a Ghia table (column 1 is Re = 100).
-Table read_ghia(const std::string& file, int column) {
+// One column of a reference table in shared/reference/ (for Ghia, column 1
+// is Re = 100; for the FV files, column 1 is the value).
+Table read_reference(const std::string& file, int column) {
   // shared/ sits beside the checkout (as in CI); EISPH_SHARED overrides.
   const char* shared = std::getenv("EISPH_SHARED");
   const std::string root = shared ? std::string(shared) : std::string(EISPH_SOURCE_DIR) + "/../shared";
-  const std::string path = root + "/reference/ghia1982/" + file;
+  const std::string path = root + "/reference/" + file;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   Table t;
@@ -44,14 +47,21 @@ Table read_ghia(const std::string& file, int column) {
   return t;
 }
 
-// Relative l2 norm of cases.md over the table's stations.
-double l2_error(const EisphSolver& solver, const Table& ref, bool vertical) {
+// Relative l2 norm of cases.md over the table's stations, for u on x = 0.5
+// (vertical), v or p - p(0.5, 0.5) on y = 0.5.
+enum class Profile { u_vertical, v_horizontal, p_horizontal };
+
+double l2_error(const EisphSolver& solver, const Table& ref, Profile profile) {
+  const bool vertical = profile == Profile::u_vertical;
   std::vector<SamplePoint> points;
   for (const double s : ref.station) points.push_back(vertical ? SamplePoint{0.5, s} : SamplePoint{s, 0.5});
-  const Eigen::VectorXd sampled = build_mls_interpolation(solver.particles(), solver.kernel(), points) *
-                                  (vertical ? solver.state().u : solver.state().v);
+  points.push_back({0.5, 0.5});  // the pressure reference point
+  const auto& state = solver.state();
+  Eigen::VectorXd sampled = build_mls_interpolation(solver.particles(), solver.kernel(), points) *
+                            (profile == Profile::u_vertical ? state.u : profile == Profile::v_horizontal ? state.v : state.p);
+  if (profile == Profile::p_horizontal) sampled.array() -= sampled[sampled.size() - 1];
   double diff = 0, norm = 0;
-  for (std::size_t k = 0; k < points.size(); ++k) {
+  for (std::size_t k = 0; k < ref.station.size(); ++k) {
     diff += std::pow(sampled[static_cast<Eigen::Index>(k)] - ref.value[k], 2);
     norm += ref.value[k] * ref.value[k];
   }
@@ -61,7 +71,8 @@ double l2_error(const EisphSolver& solver, const Table& ref, bool vertical) {
 struct CavityResult {
   bool steady;
   long steps;
-  double l2_u, l2_v;
+  double l2_u, l2_v;           // against Ghia
+  double fv_u, fv_v, fv_p;     // against the FV solution
 };
 
 CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double courant = 0.2) {
@@ -78,20 +89,29 @@ CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double 
     if (!std::isfinite(r.max_speed)) break;
     if (r.steady_residual < c.time.steady_tolerance) break;
   }
-  return {r.steady_residual < c.time.steady_tolerance, solver.state().step,
-          l2_error(solver, read_ghia("u_vertical_centerline.csv", 1), true),
-          l2_error(solver, read_ghia("v_horizontal_centerline.csv", 1), false)};
+  return {r.steady_residual < c.time.steady_tolerance,
+          solver.state().step,
+          l2_error(solver, read_reference("ghia1982/u_vertical_centerline.csv", 1), Profile::u_vertical),
+          l2_error(solver, read_reference("ghia1982/v_horizontal_centerline.csv", 1), Profile::v_horizontal),
+          l2_error(solver, read_reference("fv/cavity_re100_u_vertical_centerline.csv", 1), Profile::u_vertical),
+          l2_error(solver, read_reference("fv/cavity_re100_v_horizontal_centerline.csv", 1), Profile::v_horizontal),
+          l2_error(solver, read_reference("fv/cavity_re100_p_horizontal_centerline.csv", 1), Profile::p_horizontal)};
 }
 
 // The default scheme: stabilised projection, mirror rule.
 TEST(CavityRe100, StabilisedReachesSteadyStateCloseToGhia) {
   const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror);
   ASSERT_TRUE(r.steady) << "not steady after " << r.steps << " steps";
-  // Measured 0.0119 (u) and 0.0212 (v) at 30 x 30 (0.0056 and 0.024 at
-  // 60 x 60, where Ghia's own tables are ~0.5 % / 3.6 % off a converged
-  // solution). Bounds: measured plus 25 %.
-  EXPECT_LT(r.l2_u, 0.015);
-  EXPECT_LT(r.l2_v, 0.0265);
+  std::printf("stabilised 30 x 30: Ghia u %.4f v %.4f; FV u %.4f v %.4f p %.4f\n", r.l2_u, r.l2_v, r.fv_u, r.fv_v,
+              r.fv_p);
+  // Measured against FV: u 0.0130, v 0.0129, p 0.0351; against Ghia: u
+  // 0.0126, v 0.0365 (Ghia's v is itself 3.6 % off FV). Bounds: measured
+  // plus 25 %, which a broken operator or boundary rule exceeds by far.
+  EXPECT_LT(r.fv_u, 0.0165);
+  EXPECT_LT(r.fv_v, 0.0165);
+  EXPECT_LT(r.fv_p, 0.044);
+  EXPECT_LT(r.l2_u, 0.016);
+  EXPECT_LT(r.l2_v, 0.046);
 }
 
 // Its steady state does not depend on the time step.
@@ -110,9 +130,11 @@ TEST(CavityRe100, StabilisedSteadyStateIndependentOfTimeStep) {
 TEST(CavityRe100, PaperSchemeDependsOnTimeStepAndWallRule) {
   const CavityResult mirror = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::mirror);
   ASSERT_TRUE(mirror.steady) << "not steady after " << mirror.steps << " steps";
-  // Measured 0.023 (u) and 0.127 (v); bounds measured plus 25 %.
+  // Measured 0.023 (u) and 0.127 (v); bounds measured plus 25 %. Against FV
+  // its pressure is 5 times further off than the stabilised scheme's.
   EXPECT_LT(mirror.l2_u, 0.029);
   EXPECT_LT(mirror.l2_v, 0.16);
+  EXPECT_GT(mirror.fv_p, 3 * 0.0351);
   // The copy rule is first order at walls: about twice the error (0.052, 0.275).
   const CavityResult copy = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::copy);
   ASSERT_TRUE(copy.steady);

@@ -77,7 +77,7 @@ struct CaseConfig {
     DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
     PressureSolver pressure_solver = PressureSolver::direct;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
-    double pressure_stabilisation = 0.05;
+    double pressure_stabilisation = 0.02;
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
     int max_iterations = 5000;  // for iterative solvers, >= 1
   } solver;
