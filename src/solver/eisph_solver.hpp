@@ -1,6 +1,11 @@
 // The Eulerian ISPH solver: particles fixed in space, so Setup builds the
 // neighbour pairs, every SPH operator and the pressure solver once, and a
-// time step is a few sparse products and one solve with a fixed matrix.
+// time step is a few sparse products and one solve with a fixed matrix:
+//   1. predictor   u* = u^n + dt [nu L u^n - D(u^n u^n) + F]  (- dt/rho G p^n)
+//   2. Poisson     A q = rho/dt D u*  (+ the stabilisation source)
+//   3. projection  u^{n+1} = u* - dt/rho G q,  p^{n+1} = q or p^n + q
+// with the walls' rules applied to u* and u^{n+1}. See step() and
+// add_stabilised_source() for the two projection schemes.
 #pragma once
 
 #include <optional>
