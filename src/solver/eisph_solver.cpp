@@ -45,7 +45,6 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       l_ref_(config.cavity.length),
       rho_(config.fluid.rho),
       nu_(config.fluid.nu) {
-  const auto start = Clock::now();
   dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
   const auto n = static_cast<Eigen::Index>(particles_.size());
   fluid_mask_ = Eigen::VectorXd::Zero(n);
@@ -70,7 +69,7 @@ EisphSolver::EisphSolver(const CaseConfig& config)
     // rows do not, so this keeps the steady state free of dt.
     poisson_.set_compatibility_shift(fluid_rows_ + (dt_ / t_ref) * wall_rows_);
   }
-  setup_seconds_ = poisson_.setup_seconds() + seconds_since(start);
+  setup_seconds_ = seconds_since(setup_start_);
 }
 
 void EisphSolver::set_state(FlowState state) {

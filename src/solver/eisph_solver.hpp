@@ -8,7 +8,7 @@
 // add_stabilised_source() for the two projection schemes.
 #pragma once
 
-#include <optional>
+#include <chrono>
 
 #include <Eigen/Core>
 
@@ -56,12 +56,14 @@ class EisphSolver {
   double reference_velocity() const { return u_ref_; }
   double reference_length() const { return l_ref_; }
   const PhaseTimes& phase_times() const { return times_; }
-  double setup_seconds() const { return setup_seconds_; }
+  double setup_seconds() const { return setup_seconds_; }  // neighbours, operators, pressure solver
   double poisson_setup_seconds() const { return poisson_.setup_seconds(); }
   std::size_t pressure_unknowns() const { return boundary_.unknown_particles().size(); }
   std::size_t neighbour_pairs() const { return pairs_.size(); }
 
  private:
+  // First member, so that setup_seconds() covers the whole construction.
+  std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
   CaseConfig config_;
   ParticleSet particles_;
   QuarticKernel kernel_;
