@@ -23,7 +23,7 @@ CaseConfig load(const std::string& name, const std::string& solver, const std::s
 void step(benchmark::State& state, const std::string& name, const std::string& solver,
           const std::string& projection = "stabilised") {
   EisphSolver eisph(load(name, solver, projection));
-  for (int k = 0; k < 200; ++k) eisph.step();  // leave the impulsive start
+  for (int k = 0; k < 50; ++k) eisph.step();  // leave the impulsive start
   const PhaseTimes before = eisph.phase_times();
   for (auto _ : state) benchmark::DoNotOptimize(eisph.step());
   const PhaseTimes& after = eisph.phase_times();
