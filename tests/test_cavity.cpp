@@ -182,3 +182,32 @@ TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
 }
 
 }  // namespace
+
+namespace {
+
+// The three pressure solvers reach the same steady state, for both schemes
+// (cg lags the dummies' pressure, so its transient differs).
+TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
+  for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
+    std::vector<Eigen::VectorXd> u;
+    for (const auto solver_kind : {PressureSolver::direct, PressureSolver::bicgstab, PressureSolver::cg}) {
+      CaseConfig c;
+      c.cavity.n = 16;
+      c.solver.projection = scheme;
+      c.solver.pressure_solver = solver_kind;
+      EisphSolver solver(c);
+      StepResult r;
+      do {
+        r = solver.step();
+        ASSERT_TRUE(std::isfinite(r.max_speed) && r.max_speed < 2.0) << "scheme " << static_cast<int>(scheme)
+                                                                      << ", solver " << static_cast<int>(solver_kind);
+      } while (r.steady_residual > c.time.steady_tolerance && solver.state().time < 60.0);
+      u.push_back(solver.state().u);
+    }
+    // Steady to 1e-5 U^2/L per step: the states agree to ~1e-8 (measured 2e-9 at 30 x 30).
+    EXPECT_LT((u[1] - u[0]).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((u[2] - u[0]).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+}  // namespace

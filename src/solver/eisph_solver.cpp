@@ -106,7 +106,11 @@ StepResult EisphSolver::step() {
   if (stabilised) add_stabilised_source(rhs_);
   times_.poisson_rhs += seconds_since(start);
   start = Clock::now();
-  if (q_.size() == 0) q_ = stabilised ? Eigen::VectorXd::Zero(rhs_.size()) : Eigen::VectorXd(boundary_.unknown_rows() * state_.p);
+  // Initial guess (iterative solvers) and, for cg, the dummies' lagged value:
+  // the previous pressure (paper), or a zero increment (stabilised: the
+  // dummies' pressure p^n is already in the source).
+  if (stabilised) q_.setZero(rhs_.size());
+  else if (q_.size() == 0) q_ = boundary_.unknown_rows() * state_.p;
   result.poisson = poisson_.solve(rhs_, q_);
   times_.poisson_solve += seconds_since(start);
 
