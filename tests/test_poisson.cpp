@@ -57,15 +57,6 @@ CaseConfig::Solver settings(PressureSolver which) {
   return s;
 }
 
-const char* name_of(PressureSolver s) {
-  switch (s) {
-    case PressureSolver::direct: return "direct";
-    case PressureSolver::bicgstab: return "bicgstab";
-    case PressureSolver::cg: return "cg";
-  }
-  return "?";
-}
-
 // A deterministic, unstructured q* (O(1) entries).
 Eigen::VectorXd some_vector(Eigen::Index n) {
   Eigen::VectorXd q(n);
@@ -115,7 +106,7 @@ TEST_F(PoissonNonsingular, DirectAndBicgstabSolveAShiftedSystem) {
   const Eigen::VectorXd q_exact = some_vector(B.rows());
   const Eigen::VectorXd b = B * q_exact;
   for (const auto which : {PressureSolver::direct, PressureSolver::bicgstab}) {
-    SCOPED_TRACE(name_of(which));
+    SCOPED_TRACE(to_string(which));
     PoissonSolver solver(B, B, settings(which), Eigen::VectorXd());
     EXPECT_FALSE(solver.singular());
     Eigen::VectorXd q;
@@ -171,7 +162,7 @@ TEST_F(PoissonSingular, ClosedCavityRemovesTheIncompatiblePartAndFixesTheMean) {
   const auto n = static_cast<double>(Aq.size());
   for (const auto which : {PressureSolver::direct, PressureSolver::bicgstab}) {
     for (const double c : {0.0, 50.0, -3.0}) {
-      SCOPED_TRACE(std::string(name_of(which)) + ", c = " + std::to_string(c));
+      SCOPED_TRACE(std::string(to_string(which)) + ", c = " + std::to_string(c));
       PoissonSolver solver(S.A, S.A, settings(which), S.weights);
       EXPECT_TRUE(solver.singular());
       const Eigen::VectorXd b = Aq + Eigen::VectorXd::Constant(Aq.size(), c);

@@ -28,17 +28,6 @@ using nlohmann::json;
 std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
 
-const char* to_string(ProjectionScheme s) { return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental"; }
-const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
-const char* to_string(PressureSolver s) {
-  switch (s) {
-    case PressureSolver::direct: return "direct";
-    case PressureSolver::bicgstab: return "bicgstab";
-    case PressureSolver::cg: return "cg";
-  }
-  return "?";
-}
-
 // A straight line of sample points and its interpolation matrix (built once).
 struct LineProbe {
   std::string name;

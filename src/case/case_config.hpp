@@ -38,6 +38,20 @@ enum class LidCorners {
   lid,   // corner particles move with the lid
 };
 
+// The case-file words of the choices above (the reader accepts exactly these).
+constexpr const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
+constexpr const char* to_string(ProjectionScheme s) {
+  return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
+}
+constexpr const char* to_string(PressureSolver s) {
+  switch (s) {
+    case PressureSolver::direct: return "direct";
+    case PressureSolver::bicgstab: return "bicgstab";
+    case PressureSolver::cg: return "cg";
+  }
+  return "?";
+}
+
 struct CaseConfig {
   std::filesystem::path file;  // the case file it came from
   std::string name;            // [case] name; defaults to the file's stem
