@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "scratch_dir.hpp"
 #include "io/checkpoint.hpp"
 #include "particles/particle_set.hpp"
 
@@ -22,24 +23,16 @@ using namespace eisph;
 
 namespace {
 
-// A fresh, empty directory under the system temp dir, removed afterwards.
-class CheckpointTest : public ::testing::Test {
+// A fresh, empty scratch directory for each test.
+class CheckpointTest : public eisph::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("eisph_ckpt_") + info->name() + "_" +
-                                        std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using eisph::testing::read_file;
 
 void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -154,7 +147,7 @@ TEST_F(CheckpointTest, FileLayoutIsFixedWidthLittleEndian) {
   const Checkpoint c = sample_checkpoint();
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, c);
-  const std::string bytes = read_bytes(path);
+  const std::string bytes = read_file(path);
   const std::size_t n = c.particle_count;
   EXPECT_EQ(bytes.size(), 8 + 4 + 4 + c.case_name.size() + 8 * 5 + 3 * (8 + 8 * n) + 8);
   EXPECT_EQ(bytes.substr(0, 8), "EISPHCK1");
@@ -199,7 +192,7 @@ TEST_F(CheckpointTest, RejectsWrongMagic) {
 
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, sample_checkpoint());
-  std::string bytes = read_bytes(path);
+  std::string bytes = read_file(path);
   bytes[7] = '2';  // "EISPHCK2"
   write_bytes(path, bytes);
   expect_rejected(path, "not an eisph checkpoint");
@@ -208,7 +201,7 @@ TEST_F(CheckpointTest, RejectsWrongMagic) {
 TEST_F(CheckpointTest, RejectsUnsupportedVersion) {
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, sample_checkpoint());
-  std::string bytes = read_bytes(path);
+  std::string bytes = read_file(path);
   bytes[8] = '\x02';
   reseal(bytes);
   write_bytes(path, bytes);
@@ -218,7 +211,7 @@ TEST_F(CheckpointTest, RejectsUnsupportedVersion) {
 TEST_F(CheckpointTest, RejectsEveryTruncation) {
   const fs::path good = dir_ / "run.ckpt";
   write_checkpoint(good, sample_checkpoint());
-  const std::string bytes = read_bytes(good);
+  const std::string bytes = read_file(good);
   const fs::path path = dir_ / "cut.ckpt";
   for (std::size_t length = 0; length < bytes.size(); ++length) {
     SCOPED_TRACE("length " + std::to_string(length));
@@ -230,7 +223,7 @@ TEST_F(CheckpointTest, RejectsEveryTruncation) {
 TEST_F(CheckpointTest, RejectsFlippedByteAsCorrupt) {
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, sample_checkpoint());
-  const std::string good = read_bytes(path);
+  const std::string good = read_file(path);
 
   std::string bytes = good;
   bytes[bytes.size() - 8 - 3] = static_cast<char>(bytes[bytes.size() - 8 - 3] ^ 0x10);  // inside p
@@ -259,7 +252,7 @@ TEST_F(CheckpointTest, RejectsFlippedByteAsCorrupt) {
 TEST_F(CheckpointTest, RejectsTrailingBytes) {
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, sample_checkpoint());
-  write_bytes(path, read_bytes(path) + "extra");
+  write_bytes(path, read_file(path) + "extra");
   expect_rejected(path, "corrupt");
 }
 
@@ -267,7 +260,7 @@ TEST_F(CheckpointTest, RejectsArraySizesNotMatchingParticleCount) {
   const Checkpoint c = sample_checkpoint();
   const fs::path path = dir_ / "run.ckpt";
   write_checkpoint(path, c);
-  std::string bytes = read_bytes(path);
+  std::string bytes = read_file(path);
   put_u64(bytes, particle_count_offset(c), c.particle_count + 1);
   reseal(bytes);  // a well-formed file whose arrays disagree with its particle count
   write_bytes(path, bytes);

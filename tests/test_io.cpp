@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "scratch_dir.hpp"
 #include "app/progress.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_output.hpp"
@@ -23,25 +24,10 @@ using namespace eisph;
 
 namespace {
 
-// A fresh, empty directory under the system temp dir, removed afterwards.
-class IoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("eisph_io_") + info->name() + "_" +
-                                        std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class IoTest : public eisph::testing::ScratchDirTest {};
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using eisph::testing::read_file;
+
 
 bool has_tmp_file(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir))
@@ -83,12 +69,12 @@ TEST_F(IoTest, SnapshotSeriesWritesVtuAndPvd) {
   ASSERT_TRUE(fs::exists(second));
   EXPECT_FALSE(has_tmp_file(dir_));
 
-  const std::string pvd = read_text(dir_ / "out" / "cavity.pvd");
+  const std::string pvd = read_file(dir_ / "out" / "cavity.pvd");
   EXPECT_NE(pvd.find("type=\"Collection\""), std::string::npos);
   EXPECT_NE(pvd.find("timestep=\"0\" part=\"0\" file=\"cavity_000000.vtu\""), std::string::npos);
   EXPECT_NE(pvd.find("timestep=\"0.125\" part=\"0\" file=\"cavity_000001.vtu\""), std::string::npos);
 
-  const std::string vtu = read_text(second);
+  const std::string vtu = read_file(second);
   EXPECT_NE(vtu.find("NumberOfPoints=\"3\""), std::string::npos);
   EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
   for (const char* name : {"velocity", "pressure", "volume", "kind"})
@@ -164,7 +150,7 @@ TEST_F(IoTest, JsonRoundTrips) {
   const fs::path path = dir_ / "result.json";
   write_json(path, document);
   EXPECT_FALSE(has_tmp_file(dir_));
-  const std::string text = read_text(path);
+  const std::string text = read_file(path);
   EXPECT_NE(text.find("\n  \"case\": \"cavity\""), std::string::npos);  // indent 2
   EXPECT_EQ(nlohmann::json::parse(text), document);
 }
@@ -173,7 +159,7 @@ TEST_F(IoTest, AtomicWriteReplacesWithoutTmp) {
   const fs::path path = dir_ / "a" / "b.txt";
   write_file_atomically(path, "first");
   write_file_atomically(path, "second\n");
-  EXPECT_EQ(read_text(path), "second\n");
+  EXPECT_EQ(read_file(path), "second\n");
   EXPECT_FALSE(fs::exists(fs::path(path) += ".tmp"));
   EXPECT_FALSE(has_tmp_file(dir_));
 }
