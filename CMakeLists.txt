@@ -17,6 +17,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+find_package(muparser REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
@@ -34,7 +35,7 @@ list(FILTER EISPH_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(eisph_core STATIC ${EISPH_CORE_SOURCES})
 target_include_directories(eisph_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(eisph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
-  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt muparser::muparser)
 target_compile_definitions(eisph_core PUBLIC EISPH_VERSION="${PROJECT_VERSION}"
   EISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

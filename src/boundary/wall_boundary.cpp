@@ -46,8 +46,8 @@ WallBoundary::WallBoundary(const ParticleSet& particles, DummyVelocityRule rule)
     switch (particles.kind[a]) {
       case ParticleKind::boundary:
         boundary_.push_back(static_cast<int>(a));
-        wall_u_.push_back(particles.wall_u[a]);
-        wall_v_.push_back(particles.wall_v[a]);
+        wall_u_.push_back(particles.prescribed_u[a]);
+        wall_v_.push_back(particles.prescribed_v[a]);
         [[fallthrough]];
       case ParticleKind::fluid:
         unknown_of_[a] = static_cast<int>(unknown_particle_.size());

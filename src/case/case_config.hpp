@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "case/geometry_spec.hpp"
 
 namespace eisph {
 
@@ -38,11 +41,20 @@ enum class LidCorners {
   lid,   // corner particles move with the lid
 };
 
+// What the dummies outside a pressure outlet hold.
+enum class OutletPressure {
+  extrapolate,  // p_dummy = 2 p_outlet - p(mirror point): grad p continues through
+                // the outlet (default)
+  copy,         // p_dummy = p_outlet (the paper's): an artificial zero pressure
+                // gradient next to the outlet
+};
+
 // The case-file words of the choices above (the reader accepts exactly these).
 constexpr const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
 }
+constexpr const char* to_string(OutletPressure o) { return o == OutletPressure::copy ? "copy" : "extrapolate"; }
 constexpr const char* to_string(PressureSolver s) {
   switch (s) {
     case PressureSolver::direct: return "direct";
@@ -52,11 +64,19 @@ constexpr const char* to_string(PressureSolver s) {
   return "?";
 }
 
+// A straight line the run samples u, v, p on ([[output.line]]).
+struct ProfileLine {
+  std::string name;  // file name: profiles/<name>.csv
+  Point from{}, to{};
+  int points = 201;  // samples, >= 2
+};
+
 struct CaseConfig {
   std::filesystem::path file;  // the case file it came from
   std::string name;            // [case] name; defaults to the file's stem
 
-  // [cavity]: the shear-driven cavity (cases.md, section 1)
+  // [cavity]: the shear-driven cavity (cases.md, section 1), a shorthand for
+  // its geometry. A case has either [cavity] or [geometry].
   struct Cavity {
     double length = 1.0;        // side L (m), > 0
     int n = 60;                 // particles per side: dx = L/n, >= 4
@@ -65,10 +85,24 @@ struct CaseConfig {
     LidCorners lid_corners = LidCorners::wall;
   } cavity;
 
+  // The domain: [geometry] with [geometry.lower], [geometry.upper],
+  // [geometry.left], [geometry.right] and [[geometry.body]]; or made from [cavity].
+  ChannelGeometry geometry;
+
+  // [reference]: U_ref and L_ref of the time step, the steady-state test and
+  // the force coefficients (cases.md: cavity lid speed and side; duct and
+  // cylinder mean inlet velocity and D). Both > 0 once read; a cavity's come
+  // from [cavity].
+  struct Reference {
+    double velocity = 0;
+    double length = 0;
+  } reference;
+
   // [fluid]
   struct Fluid {
     double rho = 1.0;   // density (kg/m^3), > 0
     double nu = 0.01;   // kinematic viscosity (m^2/s), > 0
+    double body_force_x = 0, body_force_y = 0;  // F per unit mass (m/s^2), any
   } fluid;
 
   // [kernel]
@@ -90,6 +124,7 @@ struct CaseConfig {
     ProjectionScheme projection = ProjectionScheme::stabilised;
     DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
     PressureSolver pressure_solver = PressureSolver::direct;
+    OutletPressure outlet_pressure = OutletPressure::extrapolate;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = 0.02;
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
@@ -102,6 +137,8 @@ struct CaseConfig {
     double snapshot_interval = 5.0;   // simulated seconds between VTK snapshots, > 0
     int profile_points = 201;         // samples on each centreline profile, >= 101
     double blowup_factor = 20.0;      // stop when max|u| > this * U_ref, > 1
+    std::vector<double> profile_times;  // simulated times (s) at which the lines are also sampled
+    std::vector<ProfileLine> lines;     // [[output.line]]; a cavity gets its two centrelines
   } output;
 };
 

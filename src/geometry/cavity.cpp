@@ -26,7 +26,7 @@ ParticleSet make_cavity(const CavityGeometry& g) {
       node(i, j) = a;
       const bool corner = i == 0 || i == n;
       if (j == n && (!corner || g.corners_move_with_lid))
-        particles.wall_u[static_cast<std::size_t>(a)] = g.lid_velocity;
+        particles.prescribed_u[static_cast<std::size_t>(a)] = g.lid_velocity;
     }
   }
   for (int j = -layers; j <= n + layers; ++j) {

@@ -9,6 +9,8 @@ std::string_view to_string(ParticleKind kind) {
     case ParticleKind::fluid: return "fluid";
     case ParticleKind::boundary: return "boundary";
     case ParticleKind::dummy: return "dummy";
+    case ParticleKind::inlet: return "inlet";
+    case ParticleKind::outlet: return "outlet";
   }
   return "unknown";
 }
@@ -23,9 +25,21 @@ int ParticleSet::add(double px, double py, double pvolume, ParticleKind pkind) {
   volume.push_back(pvolume);
   kind.push_back(pkind);
   link.push_back(-1);
-  wall_u.push_back(0.0);
-  wall_v.push_back(0.0);
+  prescribed_u.push_back(0.0);
+  prescribed_v.push_back(0.0);
+  prescribed_p.push_back(0.0);
+  normal_x.push_back(0.0);
+  normal_y.push_back(0.0);
+  ds.push_back(0.0);
+  group.push_back(-1);
   return static_cast<int>(x.size() - 1);
+}
+
+int ParticleSet::group_index(const std::string& name) {
+  const auto it = std::find(group_names.begin(), group_names.end(), name);
+  if (it != group_names.end()) return static_cast<int>(it - group_names.begin());
+  group_names.push_back(name);
+  return static_cast<int>(group_names.size() - 1);
 }
 
 }  // namespace eisph

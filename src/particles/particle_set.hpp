@@ -1,7 +1,9 @@
 // The particle set, as a structure of arrays. Particles never move in EISPH.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -10,22 +12,45 @@ namespace eisph {
 enum class ParticleKind : int {
   fluid = 0,     // carries the momentum and Poisson equations
   boundary = 1,  // on a wall: holds the wall velocity; pressure from the Poisson equation
-  dummy = 2,     // outside a wall: copies (or mirrors) its linked boundary particle
+  dummy = 2,     // outside a wall, inlet or outlet: takes its values from the particle it is linked to
+  inlet = 3,     // on a velocity inlet: holds the inflow velocity; pressure from the Poisson equation
+  outlet = 4,    // on a pressure outlet: holds the outlet pressure; velocity from the momentum equation
 };
+inline constexpr int particle_kind_count = 5;
 
 std::string_view to_string(ParticleKind kind);
+
+// Wall-like particles: those that sit on the domain's boundary and carry its condition.
+inline bool on_boundary(ParticleKind k) {
+  return k == ParticleKind::boundary || k == ParticleKind::inlet || k == ParticleKind::outlet;
+}
 
 struct ParticleSet {
   std::vector<double> x, y;          // position (m)
   std::vector<double> volume;        // V_a (m^2); mass m_a = rho V_a
   std::vector<ParticleKind> kind;
-  std::vector<int> link;             // dummy: index of its boundary particle; else -1
-  std::vector<double> wall_u, wall_v;  // boundary: prescribed wall velocity; else 0
+  std::vector<int> link;             // dummy: index of its boundary, inlet or outlet particle; else -1
+  std::vector<double> prescribed_u, prescribed_v;  // boundary, inlet: velocity held; else 0
+  std::vector<double> prescribed_p;  // outlet: pressure held; else 0
+  std::vector<double> normal_x, normal_y;  // boundary, inlet, outlet: unit normal into the fluid; else 0
+  std::vector<double> ds;            // boundary, inlet, outlet: length of boundary it stands for (m); else 0
+  std::vector<int> group;            // boundary, inlet, outlet and their dummies: index into group_names; fluid -1
+  std::vector<std::string> group_names;  // "lower", "upper", "left", "right", body names
   double dx = 0;                     // nominal spacing (m)
+  double period_x = 0;               // > 0: x is periodic with this period
+  double x_origin = 0;               // periodic: positions lie in [x_origin, x_origin + period_x)
 
   std::size_t size() const { return x.size(); }
   std::size_t count(ParticleKind k) const;
   int add(double px, double py, double pvolume, ParticleKind pkind);
+  // The index of a group name, added if new.
+  int group_index(const std::string& name);
+
+  // x_a - x_b as the kernel sees it: the nearest periodic image.
+  double separation_x(double xa, double xb) const {
+    const double d = xa - xb;
+    return period_x > 0 ? d - period_x * std::round(d / period_x) : d;
+  }
 };
 
 }  // namespace eisph

@@ -1,0 +1,91 @@
+// The domain of a 2-D internal flow, as a case file describes it (plain data,
+// SI units). One shape serves every case: a channel from x = x_min to
+// x = x_max between a lower and an upper wall, each given as a curve; its two
+// ends are each a wall, a velocity inlet, a pressure outlet, or periodic (both
+// ends together); circular bodies sit inside it. The cavity is the channel
+// [0, L] x [0, L] with wall ends and a moving upper wall; Couette flow has
+// periodic ends; the duct a cosine lower wall, an inlet and an outlet.
+// geometry/channel.hpp turns it into particles.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace eisph {
+
+using Point = std::array<double, 2>;
+
+// A function of one variable read from the case file: a wall y(x), an inlet
+// velocity u(y) or v(y).
+using ScalarFunction = std::function<double(double)>;
+
+// A wall curve from x_min to x_max: either y = f(x) (an expression), or a
+// polyline whose x never decreases (equal x on consecutive points makes a
+// vertical segment, e.g. a backward-facing step).
+struct WallCurve {
+  ScalarFunction y_of_x;        // an expression; empty for a polyline
+  std::vector<double> breaks;   // expression: x where the boundary particles' arc spacing restarts
+                                // (ends of a bump, say), so that flat pieces stay on the lattice
+  std::vector<Point> points;    // a polyline (x_min and x_max are its first and last x)
+  bool is_polyline() const { return !points.empty(); }
+};
+
+// The lower or upper wall: a no-slip wall moving along itself with (u, v).
+struct ChannelWall {
+  std::string name;  // "lower", "upper": names the particle group (forces, output)
+  WallCurve shape;
+  double u = 0, v = 0;
+};
+
+enum class EndKind {
+  wall,      // a vertical no-slip wall at x = const, velocity (u, v)
+  inlet,     // velocity inlet: u(y), v(y) prescribed on the particles on it
+  outlet,    // pressure outlet: p prescribed on the particles on it
+  periodic,  // both ends: x is periodic with period x_max - x_min
+};
+constexpr const char* to_string(EndKind k) {
+  switch (k) {
+    case EndKind::wall: return "wall";
+    case EndKind::inlet: return "inlet";
+    case EndKind::outlet: return "outlet";
+    case EndKind::periodic: return "periodic";
+  }
+  return "?";
+}
+
+// The vertical segment closing the channel at x_min ("left") or x_max ("right").
+struct ChannelEnd {
+  std::string name;  // "left", "right"
+  EndKind kind = EndKind::wall;
+  double u = 0, v = 0;              // wall: its velocity
+  ScalarFunction inlet_u, inlet_v;  // inlet: velocity profile as functions of y
+  double pressure = 0;              // outlet: the fixed pressure (Pa)
+};
+
+// A circular no-slip body inside the channel, translating with (u, v).
+struct CircleBody {
+  std::string name;     // names the particle group: forces.csv, surface pressure
+  double x = 0, y = 0;  // centre
+  double radius = 0;
+  double u = 0, v = 0;
+};
+
+struct ChannelGeometry {
+  double dx = 0;          // particle spacing of the fluid lattice (m)
+  int dummy_layers = 4;   // layers of dummies outside walls, inlets and outlets
+  double x_min = 0, x_max = 1;
+  ChannelWall lower{"lower", {}, 0, 0}, upper{"upper", {}, 0, 0};
+  ChannelEnd left{"left", EndKind::wall, 0, 0, {}, {}, 0}, right{"right", EndKind::wall, 0, 0, {}, {}, 0};
+  std::vector<CircleBody> bodies;
+  // A corner particle where an end meets the lower or upper wall belongs to
+  // the end when the end is a wall and this is true (the cavity's lid corners
+  // at rest with the side walls), else to the lower or upper wall. Corners
+  // with an inlet or outlet always belong to the wall.
+  bool ends_own_corners = true;
+  // Fluid lattice nodes closer than this * dx to a wall or body are dropped.
+  double wall_clearance = 0.5;
+};
+
+}  // namespace eisph
