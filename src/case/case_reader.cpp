@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -22,6 +23,11 @@
 #include <variant>
 
 #include <toml++/toml.h>
+
+#include "case/cavity_preset.hpp"
+#include "case/case_origins.hpp"
+#include "case/expression.hpp"
+#include "case/geometry_check.hpp"
 
 namespace eisph {
 namespace {
@@ -69,54 +75,62 @@ struct Interval {
 // ---------------------------------------------------------------------------
 // Key descriptors.
 
-enum class ValueKind { real, integer, word, text };
+enum class ValueKind { real, integer, word, text, expression, pair, numbers, points };
 
 struct WordIndex {
   std::size_t index;
 };
 
 // A value that has passed its key's checks, ready to be stored.
-using CheckedValue = std::variant<double, int, WordIndex, std::string>;
+using CheckedValue = std::variant<double, int, WordIndex, std::string, ScalarFunction, Point,
+                                  std::vector<double>, std::vector<Point>>;
+
+// Where a value goes: the config and, for a key of a [[table]] element, the
+// element's index.
+using Store = std::function<void(CaseConfig&, std::size_t element, const CheckedValue&)>;
 
 struct KeyDescriptor {
-  std::string_view name;  // dotted: "fluid.nu"
+  std::string name;  // dotted: "fluid.nu", "geometry.lower.y", "geometry.body.radius"
   ValueKind kind;
   Interval range;                       // real and integer keys
   std::vector<std::string_view> words;  // word keys
   std::string allowed;                  // "a number > 0", "one of "wall", "lid""
-  std::function<void(CaseConfig&, const CheckedValue&)> store;
+  Store store;
+  std::string_view variable = {};  // expression keys: "x" or "y"
+  bool in_array = false;           // a key of the elements of [[table()]]
 
-  std::string_view section() const { return name.substr(0, name.find('.')); }
-  std::string_view leaf() const { return name.substr(name.find('.') + 1); }
+  std::string_view section() const { return std::string_view(name).substr(0, name.find('.')); }
+  std::string_view leaf() const { return std::string_view(name).substr(name.find('.') + 1); }
+  std::string_view table() const { return std::string_view(name).substr(0, name.rfind('.')); }
 };
 
 // The field `config.*section.*member`, as a callable.
 template <class Section, class T>
 auto member(Section CaseConfig::*section, T Section::*field) {
-  return [section, field](CaseConfig& config) -> T& { return config.*section.*field; };
+  return [section, field](CaseConfig& config, std::size_t) -> T& { return config.*section.*field; };
 }
 
 template <class Field>
-KeyDescriptor real_key(std::string_view name, Interval range, Field field) {
-  return {name, ValueKind::real, range, {}, fmt::format("a number {}", range.describe()),
-          [field](CaseConfig& config, const CheckedValue& value) {
-            field(config) = std::get<double>(value);
+KeyDescriptor real_key(std::string name, Interval range, Field field) {
+  return {std::move(name), ValueKind::real, range, {}, fmt::format("a number {}", range.describe()),
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<double>(value);
           }};
 }
 
 template <class Field>
-KeyDescriptor integer_key(std::string_view name, Interval range, Field field) {
-  return {name, ValueKind::integer, range, {}, fmt::format("an integer {}", range.describe()),
-          [field](CaseConfig& config, const CheckedValue& value) {
-            field(config) = std::get<int>(value);
+KeyDescriptor integer_key(std::string name, Interval range, Field field) {
+  return {std::move(name), ValueKind::integer, range, {}, fmt::format("an integer {}", range.describe()),
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<int>(value);
           }};
 }
 
 template <class Field>
-KeyDescriptor text_key(std::string_view name, Field field) {
-  return {name, ValueKind::text, {}, {}, "a non-empty string",
-          [field](CaseConfig& config, const CheckedValue& value) {
-            field(config) = std::get<std::string>(value);
+KeyDescriptor text_key(std::string name, Field field) {
+  return {std::move(name), ValueKind::text, {}, {}, "a non-empty string",
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<std::string>(value);
           }};
 }
 
@@ -127,21 +141,123 @@ struct Choice {
 };
 
 template <class Enum, class Field>
-KeyDescriptor word_key(std::string_view name, std::vector<Choice<Enum>> choices, Field field) {
+KeyDescriptor word_key(std::string name, std::vector<Choice<Enum>> choices, Field field) {
   std::vector<std::string_view> words;
   for (const auto& choice : choices) words.push_back(choice.word);
   std::string allowed = fmt::format("one of \"{}\"", fmt::join(words, "\", \""));
-  return {name, ValueKind::word, {}, std::move(words), std::move(allowed),
-          [choices = std::move(choices), field](CaseConfig& config, const CheckedValue& value) {
-            field(config) = choices.at(std::get<WordIndex>(value).index).value;
+  return {std::move(name), ValueKind::word, {}, std::move(words), std::move(allowed),
+          [choices = std::move(choices), field](CaseConfig& config, std::size_t element,
+                                                const CheckedValue& value) {
+            field(config, element) = choices.at(std::get<WordIndex>(value).index).value;
           }};
 }
 
+// A muparser expression in `variable`, or a number.
+template <class Field>
+KeyDescriptor expression_key(std::string name, std::string_view variable, Field field) {
+  return {std::move(name), ValueKind::expression, {}, {},
+          fmt::format("an expression in {} (a string) or a number", variable),
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<ScalarFunction>(value);
+          },
+          variable};
+}
+
+// [a, b]: `set(config, element, point)` stores it.
+template <class Setter>
+KeyDescriptor pair_key(std::string name, Setter set) {
+  return {std::move(name), ValueKind::pair, {}, {}, "an array of 2 numbers",
+          [set](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            set(config, element, std::get<Point>(value));
+          }};
+}
+
+template <class Field>
+KeyDescriptor numbers_key(std::string name, Field field) {
+  return {std::move(name), ValueKind::numbers, {}, {}, "an array of numbers",
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<std::vector<double>>(value);
+          }};
+}
+
+template <class Field>
+KeyDescriptor points_key(std::string name, Field field) {
+  return {std::move(name), ValueKind::points, {}, {}, "an array of at least 2 [x, y] points",
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<std::vector<Point>>(value);
+          }};
+}
+
+// A key of the elements of an array of tables.
+KeyDescriptor in_array(KeyDescriptor key) {
+  key.in_array = true;
+  return key;
+}
+
+// The keys of [geometry.lower] or [geometry.upper].
+void add_wall_keys(std::vector<KeyDescriptor>& keys, std::string_view wall_name,
+                   ChannelWall ChannelGeometry::*wall) {
+  const auto shape = [wall](CaseConfig& config, std::size_t) -> WallCurve& {
+    return (config.geometry.*wall).shape;
+  };
+  const std::string prefix = fmt::format("geometry.{}.", wall_name);
+  keys.push_back(expression_key(prefix + "y", "x", [shape](CaseConfig& config, std::size_t element)
+                                                       -> ScalarFunction& { return shape(config, element).y_of_x; }));
+  keys.push_back(numbers_key(prefix + "breaks", [shape](CaseConfig& config, std::size_t element)
+                                                    -> std::vector<double>& { return shape(config, element).breaks; }));
+  keys.push_back(points_key(prefix + "points", [shape](CaseConfig& config, std::size_t element)
+                                                   -> std::vector<Point>& { return shape(config, element).points; }));
+  keys.push_back(pair_key(prefix + "velocity", [wall](CaseConfig& config, std::size_t, Point velocity) {
+    (config.geometry.*wall).u = velocity[0];
+    (config.geometry.*wall).v = velocity[1];
+  }));
+}
+
+// The keys of [geometry.left] or [geometry.right].
+void add_end_keys(std::vector<KeyDescriptor>& keys, std::string_view end_name,
+                  ChannelEnd ChannelGeometry::*end) {
+  const auto field = [end](auto ChannelEnd::*f) {
+    return [end, f](CaseConfig& config, std::size_t) -> auto& { return (config.geometry.*end).*f; };
+  };
+  const std::string prefix = fmt::format("geometry.{}.", end_name);
+  keys.push_back(word_key<EndKind>(prefix + "type",
+                                   {{"wall", EndKind::wall},
+                                    {"inlet", EndKind::inlet},
+                                    {"outlet", EndKind::outlet},
+                                    {"periodic", EndKind::periodic}},
+                                   field(&ChannelEnd::kind)));
+  keys.push_back(expression_key(prefix + "u", "y", field(&ChannelEnd::inlet_u)));
+  keys.push_back(expression_key(prefix + "v", "y", field(&ChannelEnd::inlet_v)));
+  keys.push_back(pair_key(prefix + "velocity", [end](CaseConfig& config, std::size_t, Point velocity) {
+    (config.geometry.*end).u = velocity[0];
+    (config.geometry.*end).v = velocity[1];
+  }));
+  keys.push_back(real_key(prefix + "pressure", Interval{}, field(&ChannelEnd::pressure)));
+}
+
+template <class T>
+auto body_field(T CircleBody::*field) {
+  return [field](CaseConfig& config, std::size_t element) -> T& {
+    return config.geometry.bodies.at(element).*field;
+  };
+}
+
+template <class T>
+auto line_field(T ProfileLine::*field) {
+  return [field](CaseConfig& config, std::size_t element) -> T& {
+    return config.output.lines.at(element).*field;
+  };
+}
+
 // The schema. Order here is the order of the "known keys" lists.
-const std::vector<KeyDescriptor>& case_keys() {
+std::vector<KeyDescriptor> make_case_keys() {
   using C = CaseConfig;
-  static const std::vector<KeyDescriptor> keys = {
-      text_key("case.name", [](C& config) -> std::string& { return config.name; }),
+  using G = ChannelGeometry;
+  const auto geometry = [](auto G::*field) {
+    return [field](C& config, std::size_t) -> auto& { return config.geometry.*field; };
+  };
+  std::vector<KeyDescriptor> keys = {
+      text_key("case.name", [](C& config, std::size_t) -> std::string& { return config.name; }),
 
       real_key("cavity.length", Interval::above(0), member(&C::cavity, &C::Cavity::length)),
       integer_key("cavity.n", Interval::at_least(4), member(&C::cavity, &C::Cavity::n)),
@@ -153,8 +269,37 @@ const std::vector<KeyDescriptor>& case_keys() {
                            {{"wall", LidCorners::wall}, {"lid", LidCorners::lid}},
                            member(&C::cavity, &C::Cavity::lid_corners)),
 
+      real_key("geometry.dx", Interval::above(0), geometry(&G::dx)),
+      real_key("geometry.x_min", Interval{}, geometry(&G::x_min)),
+      real_key("geometry.x_max", Interval{}, geometry(&G::x_max)),
+      integer_key("geometry.dummy_layers", Interval::closed(3, 10), geometry(&G::dummy_layers)),
+      real_key("geometry.wall_clearance", Interval::open(0, 1), geometry(&G::wall_clearance)),
+  };
+  add_wall_keys(keys, "lower", &G::lower);
+  add_wall_keys(keys, "upper", &G::upper);
+  add_end_keys(keys, "left", &G::left);
+  add_end_keys(keys, "right", &G::right);
+  const std::vector<KeyDescriptor> more = {
+      in_array(text_key("geometry.body.name", body_field(&CircleBody::name))),
+      in_array(pair_key("geometry.body.center", [](C& config, std::size_t element, Point center) {
+        config.geometry.bodies.at(element).x = center[0];
+        config.geometry.bodies.at(element).y = center[1];
+      })),
+      in_array(real_key("geometry.body.radius", Interval::above(0), body_field(&CircleBody::radius))),
+      in_array(pair_key("geometry.body.velocity", [](C& config, std::size_t element, Point velocity) {
+        config.geometry.bodies.at(element).u = velocity[0];
+        config.geometry.bodies.at(element).v = velocity[1];
+      })),
+
+      real_key("reference.velocity", Interval::above(0), member(&C::reference, &C::Reference::velocity)),
+      real_key("reference.length", Interval::above(0), member(&C::reference, &C::Reference::length)),
+
       real_key("fluid.rho", Interval::above(0), member(&C::fluid, &C::Fluid::rho)),
       real_key("fluid.nu", Interval::above(0), member(&C::fluid, &C::Fluid::nu)),
+      pair_key("fluid.body_force", [](C& config, std::size_t, Point force) {
+        config.fluid.body_force_x = force[0];
+        config.fluid.body_force_y = force[1];
+      }),
 
       real_key("kernel.h_over_dx", Interval::closed(1, 2), member(&C::kernel, &C::Kernel::h_over_dx)),
       real_key("kernel.eta_over_h", Interval::left_open(0, 1),
@@ -180,6 +325,10 @@ const std::vector<KeyDescriptor>& case_keys() {
                                 {"bicgstab", PressureSolver::bicgstab},
                                 {"cg", PressureSolver::cg}},
                                member(&C::solver, &C::Solver::pressure_solver)),
+      word_key<OutletPressure>("solver.outlet_pressure",
+                               {{"extrapolate", OutletPressure::extrapolate},
+                                {"copy", OutletPressure::copy}},
+                               member(&C::solver, &C::Solver::outlet_pressure)),
       real_key("solver.tolerance", Interval::open(0, 1), member(&C::solver, &C::Solver::tolerance)),
       integer_key("solver.max_iterations", Interval::at_least(1),
                   member(&C::solver, &C::Solver::max_iterations)),
@@ -191,8 +340,48 @@ const std::vector<KeyDescriptor>& case_keys() {
                   member(&C::output, &C::Output::profile_points)),
       real_key("output.blowup_factor", Interval::above(1),
                member(&C::output, &C::Output::blowup_factor)),
+      numbers_key("output.profile_times", member(&C::output, &C::Output::profile_times)),
+      in_array(text_key("output.line.name", line_field(&ProfileLine::name))),
+      in_array(pair_key("output.line.from", [](C& config, std::size_t element, Point from) {
+        config.output.lines.at(element).from = from;
+      })),
+      in_array(pair_key("output.line.to", [](C& config, std::size_t element, Point to) {
+        config.output.lines.at(element).to = to;
+      })),
+      in_array(integer_key("output.line.points", Interval::at_least(2), line_field(&ProfileLine::points))),
   };
+  keys.insert(keys.end(), more.begin(), more.end());
   return keys;
+}
+
+const std::vector<KeyDescriptor>& case_keys() {
+  static const std::vector<KeyDescriptor> keys = make_case_keys();
+  return keys;
+}
+
+// The arrays of tables ([[geometry.body]], [[output.line]]): their elements
+// are made, with their defaults, before their keys are read.
+struct ArrayTable {
+  std::string_view name;
+  std::function<void(CaseConfig&, std::size_t count)> resize;
+};
+
+const std::vector<ArrayTable>& array_tables() {
+  static const std::vector<ArrayTable> tables = {
+      {"geometry.body",
+       [](CaseConfig& config, std::size_t count) {
+         config.geometry.bodies.resize(count);
+         for (std::size_t i = 0; i < count; ++i) config.geometry.bodies[i].name = fmt::format("body{}", i + 1);
+       }},
+      {"output.line", [](CaseConfig& config, std::size_t count) { config.output.lines.resize(count); }},
+  };
+  return tables;
+}
+
+const ArrayTable* find_array_table(std::string_view name) {
+  const auto& tables = array_tables();
+  const auto it = std::find_if(tables.begin(), tables.end(), [&](const ArrayTable& t) { return t.name == name; });
+  return it == tables.end() ? nullptr : &*it;
 }
 
 const KeyDescriptor* find_key(std::string_view dotted) {
@@ -217,12 +406,31 @@ bool is_section(std::string_view name) {
   return std::find(sections.begin(), sections.end(), name) != sections.end();
 }
 
-std::vector<std::string_view> leaves_of(std::string_view section) {
+// A table of the schema: "fluid", "geometry.lower", "geometry.body".
+bool is_table(std::string_view name) {
+  const auto& keys = case_keys();
+  return std::any_of(keys.begin(), keys.end(), [&](const KeyDescriptor& key) {
+    return key.name.size() > name.size() && std::string_view(key.name).substr(0, name.size()) == name &&
+           key.name[name.size()] == '.';
+  });
+}
+
+// The keys and subtables directly in `table`, in schema order.
+std::vector<std::string_view> leaves_of(std::string_view table) {
   std::vector<std::string_view> leaves;
   for (const auto& key : case_keys()) {
-    if (key.section() == section) leaves.push_back(key.leaf());
+    const std::string_view name = key.name;
+    if (name.size() <= table.size() || name.substr(0, table.size()) != table || name[table.size()] != '.') continue;
+    std::string_view leaf = name.substr(table.size() + 1);
+    leaf = leaf.substr(0, leaf.find('.'));
+    if (std::find(leaves.begin(), leaves.end(), leaf) == leaves.end()) leaves.push_back(leaf);
   }
   return leaves;
+}
+
+// "[fluid]", or "[[geometry.body]]" for an array of tables.
+std::string table_header(std::string_view table) {
+  return find_array_table(table) ? fmt::format("[[{}]]", table) : fmt::format("[{}]", table);
 }
 
 // ---------------------------------------------------------------------------
@@ -262,10 +470,12 @@ std::string suggestion(std::string_view typo, const std::vector<std::string_view
   return best ? fmt::format("; did you mean {}{}{}?", open_quote, *best, close_quote) : "";
 }
 
-std::string unknown_key_in_section(std::string_view dotted, std::string_view section) {
-  const std::string_view leaf = dotted.substr(section.size() + 1);
-  const auto leaves = leaves_of(section);
-  return fmt::format("unknown key '{}' (known keys in [{}]: {}){}", dotted, section,
+// `shown` (the name as written, "geometry.body[2].radiuss") is not a key of `table`.
+std::string unknown_key_in_table(std::string_view shown, std::string_view dotted, std::string_view table) {
+  std::string_view leaf = dotted.substr(table.size() + 1);
+  leaf = leaf.substr(0, leaf.find('.'));
+  const auto leaves = leaves_of(table);
+  return fmt::format("unknown key '{}' (known keys in {}: {}){}", shown, table_header(table),
                      fmt::join(leaves, ", "), suggestion(leaf, leaves));
 }
 
@@ -292,14 +502,20 @@ std::string key_outside_sections(std::string_view name) {
 
 // What is wrong with a name that is not in the schema. `names_a_table` is set
 // when the name stands for a table in the file ([name] or name = {...}).
-std::string unknown_name_message(std::string_view dotted, bool names_a_table) {
-  const auto dot = dotted.find('.');
-  const std::string_view section = dotted.substr(0, dot);
-  if (dot != std::string_view::npos && is_section(section)) {
-    return unknown_key_in_section(dotted, section);
+// `shown` is the name as written (with the element number in [[tables]]).
+std::string unknown_name_message(std::string_view dotted, std::string_view shown, bool names_a_table) {
+  if (dotted.find('.') == std::string_view::npos) {
+    return names_a_table ? unknown_section(dotted) : key_outside_sections(dotted);
   }
-  if (dot != std::string_view::npos || names_a_table) return unknown_section(section);
-  return key_outside_sections(dotted);
+  if (is_table(dotted) && !names_a_table) {
+    return fmt::format("'{}' is a table, not a key (write {} with keys {})", shown, table_header(dotted),
+                       fmt::join(leaves_of(dotted), ", "));
+  }
+  // The innermost table of the schema that holds the name.
+  for (auto dot = dotted.rfind('.'); dot != std::string_view::npos && dot > 0; dot = dotted.rfind('.', dot - 1)) {
+    if (is_table(dotted.substr(0, dot))) return unknown_key_in_table(shown, dotted, dotted.substr(0, dot));
+  }
+  return unknown_section(dotted.substr(0, dotted.find('.')));
 }
 
 // ---------------------------------------------------------------------------
@@ -309,6 +525,7 @@ std::string unknown_name_message(std::string_view dotted, bool names_a_table) {
 struct Origin {
   std::string where;  // "cases/x.toml:7" or "--set time.courant=1.5"
   bool echo_value;    // file errors repeat "key = value"; an override already shows it
+  std::string shown = {};  // the key as written when it differs from its name: "geometry.body[2].radius"
 };
 
 std::string node_text(const toml::node& node) {
@@ -322,11 +539,11 @@ std::string node_text(const toml::node& node) {
 
 [[noreturn]] void reject(const KeyDescriptor& key, const toml::node& node, const Origin& origin,
                          std::string_view requirement) {
+  const std::string_view name = origin.shown.empty() ? std::string_view(key.name) : origin.shown;
   if (origin.echo_value) {
-    throw CaseError(fmt::format("{}: {} = {}: must be {}", origin.where, key.name,
-                                node_text(node), requirement));
+    throw CaseError(fmt::format("{}: {} = {}: must be {}", origin.where, name, node_text(node), requirement));
   }
-  throw CaseError(fmt::format("{}: {} must be {}", origin.where, key.name, requirement));
+  throw CaseError(fmt::format("{}: {} must be {}", origin.where, name, requirement));
 }
 
 double checked_real(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
@@ -369,32 +586,107 @@ std::string checked_text(const KeyDescriptor& key, const toml::node& node, const
   return text->get();
 }
 
+std::string one_line(std::string_view text) {
+  std::string line(text);
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  return line;
+}
+
+std::optional<double> finite_number(const toml::node& node) {
+  double x = 0.0;
+  if (const auto* real = node.as_floating_point()) {
+    x = real->get();
+  } else if (const auto* integer = node.as_integer()) {
+    x = static_cast<double>(integer->get());
+  } else {
+    return std::nullopt;
+  }
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+
+ScalarFunction checked_expression(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
+  if (const auto* text = node.as_string()) {
+    try {
+      return parse_function(text->get(), key.variable);
+    } catch (const ExpressionError& error) {
+      reject(key, node, origin,
+             fmt::format("a valid expression in {}: {}", key.variable, one_line(error.what())));
+    }
+  }
+  if (!node.is_number()) reject(key, node, origin, key.allowed);
+  const auto constant = finite_number(node);
+  if (!constant) reject(key, node, origin, "a finite number or " + key.allowed);
+  return [value = *constant](double) { return value; };
+}
+
+std::optional<Point> point_of(const toml::node& node) {
+  const auto* array = node.as_array();
+  if (!array || array->size() != 2) return std::nullopt;
+  const auto x = finite_number(*array->get(0));
+  const auto y = finite_number(*array->get(1));
+  if (!x || !y) return std::nullopt;
+  return Point{*x, *y};
+}
+
+Point checked_pair(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
+  const auto point = point_of(node);
+  if (!point) reject(key, node, origin, key.allowed);
+  return *point;
+}
+
+std::vector<double> checked_numbers(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
+  const auto* array = node.as_array();
+  if (!array) reject(key, node, origin, key.allowed);
+  std::vector<double> numbers;
+  for (const auto& element : *array) {
+    const auto x = finite_number(element);
+    if (!x) reject(key, node, origin, "an array of finite numbers");
+    numbers.push_back(*x);
+  }
+  return numbers;
+}
+
+std::vector<Point> checked_points(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
+  const auto* array = node.as_array();
+  if (!array || array->size() < 2) reject(key, node, origin, key.allowed);
+  std::vector<Point> points;
+  for (const auto& element : *array) {
+    const auto point = point_of(element);
+    if (!point) reject(key, node, origin, key.allowed + " (each [x, y] 2 finite numbers)");
+    points.push_back(*point);
+  }
+  return points;
+}
+
 CheckedValue checked_value(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
   switch (key.kind) {
     case ValueKind::real: return checked_real(key, node, origin);
     case ValueKind::integer: return checked_integer(key, node, origin);
     case ValueKind::word: return checked_word(key, node, origin);
     case ValueKind::text: return checked_text(key, node, origin);
+    case ValueKind::expression: return checked_expression(key, node, origin);
+    case ValueKind::pair: return checked_pair(key, node, origin);
+    case ValueKind::numbers: return checked_numbers(key, node, origin);
+    case ValueKind::points: return checked_points(key, node, origin);
   }
   throw std::logic_error("unhandled ValueKind");
 }
 
-// Checks `node` against the key called `dotted` and stores it in `config`.
-void apply_setting(CaseConfig& config, std::string_view dotted, bool names_a_table,
-                   const toml::node& node, const Origin& origin) {
+// Checks `node` against the key called `dotted` and stores it in `config`,
+// for a key of a [[table]] in its element `element`; notes where it was set.
+void apply_setting(CaseConfig& config, KeyOrigins& origins, std::string_view dotted, std::size_t element,
+                   bool names_a_table, const toml::node& node, const Origin& origin) {
+  const std::string shown = origin.shown.empty() ? std::string(dotted) : origin.shown;
   const KeyDescriptor* key = find_key(dotted);
-  if (!key) throw CaseError(fmt::format("{}: {}", origin.where, unknown_name_message(dotted, names_a_table)));
-  key->store(config, checked_value(*key, node, origin));
+  if (!key) {
+    throw CaseError(fmt::format("{}: {}", origin.where, unknown_name_message(dotted, shown, names_a_table)));
+  }
+  key->store(config, element, checked_value(*key, node, origin));
+  origins.where[shown] = origin.where;
 }
 
 // ---------------------------------------------------------------------------
 // The case file.
-
-std::string one_line(std::string_view text) {
-  std::string line(text);
-  std::replace(line.begin(), line.end(), '\n', ' ');
-  return line;
-}
 
 std::string read_text(const std::filesystem::path& file) {
   std::error_code status;
@@ -430,26 +722,60 @@ toml::table parse_case_file(const std::filesystem::path& file) {
 
 // One key = value of the file, with its place in the file.
 struct FileEntry {
-  std::string dotted;
+  std::string dotted;  // the schema name: "geometry.body.radius"
+  std::string shown;   // as written: "geometry.body[2].radius"
+  std::size_t element;
   bool names_a_table;
   const toml::node* node;
   toml::source_position position;
 };
 
-// The file's entries in reading order: keys of known sections as
-// "section.key", anything else at the top level as it stands (so that it is
-// reported as unknown).
-std::vector<FileEntry> file_entries(const toml::table& root) {
+std::string line_of(const KeyOrigins& origins, const toml::node& node) {
+  return fmt::format("{}:{}", origins.file, node.source().begin.line);
+}
+
+// Collects the entries of the schema table `table` (written as `shown`) into
+// `entries`, notes where each table starts, and makes the elements of arrays
+// of tables.
+void collect_entries(const toml::table& table, const std::string& name, const std::string& shown,
+                     std::size_t element, CaseConfig& config, KeyOrigins& origins,
+                     std::vector<FileEntry>& entries) {
+  for (const auto& [key, value] : table) {
+    const std::string dotted = fmt::format("{}.{}", name, key.str());
+    const std::string key_shown = fmt::format("{}.{}", shown, key.str());
+    if (const ArrayTable* array_table = find_array_table(dotted)) {
+      const auto* array = value.as_array();
+      if (!array || !array->is_array_of_tables()) {
+        throw CaseError(fmt::format("{}: {} must be written as [[{}]] tables", line_of(origins, value),
+                                    key_shown, dotted));
+      }
+      array_table->resize(config, array->size());
+      for (std::size_t i = 0; i < array->size(); ++i) {
+        const std::string element_shown = fmt::format("{}[{}]", key_shown, i + 1);
+        origins.where[element_shown] = line_of(origins, *array->get(i));
+        collect_entries(*array->get(i)->as_table(), dotted, element_shown, i, config, origins, entries);
+      }
+    } else if (value.is_table() && is_table(dotted)) {
+      origins.where[key_shown] = line_of(origins, value);
+      collect_entries(*value.as_table(), dotted, key_shown, element, config, origins, entries);
+    } else {
+      entries.push_back({dotted, key_shown, element, value.is_table(), &value, value.source().begin});
+    }
+  }
+}
+
+// The file's entries in reading order: keys of known tables as
+// "section.key" or "section.table.key", anything else at the top level as it
+// stands (so that it is reported as unknown).
+std::vector<FileEntry> file_entries(const toml::table& root, CaseConfig& config, KeyOrigins& origins) {
   std::vector<FileEntry> entries;
   for (const auto& [name, node] : root) {
-    const auto* section = node.as_table();
-    if (section && is_section(name.str())) {
-      for (const auto& [key, value] : *section) {
-        entries.push_back({fmt::format("{}.{}", name.str(), key.str()), value.is_table(), &value,
-                           value.source().begin});
-      }
+    const std::string section(name.str());
+    if (node.is_table() && is_section(section)) {
+      origins.where[section] = line_of(origins, node);
+      collect_entries(*node.as_table(), section, section, 0, config, origins, entries);
     } else {
-      entries.push_back({std::string(name.str()), node.is_table(), &node, node.source().begin});
+      entries.push_back({section, section, 0, node.is_table(), &node, node.source().begin});
     }
   }
   std::stable_sort(entries.begin(), entries.end(), [](const FileEntry& a, const FileEntry& b) {
@@ -458,10 +784,11 @@ std::vector<FileEntry> file_entries(const toml::table& root) {
   return entries;
 }
 
-void apply_file(CaseConfig& config, const toml::table& root) {
-  for (const auto& entry : file_entries(root)) {
-    const Origin origin{fmt::format("{}:{}", config.file.string(), entry.position.line), true};
-    apply_setting(config, entry.dotted, entry.names_a_table, *entry.node, origin);
+void apply_file(CaseConfig& config, KeyOrigins& origins, const toml::table& root) {
+  for (const auto& entry : file_entries(root, config, origins)) {
+    const Origin origin{fmt::format("{}:{}", origins.file, entry.position.line), true,
+                        entry.shown == entry.dotted ? std::string() : entry.shown};
+    apply_setting(config, origins, entry.dotted, entry.element, entry.names_a_table, *entry.node, origin);
   }
 }
 
@@ -489,7 +816,10 @@ toml::table override_value(std::string_view value) {
   return bare;
 }
 
-void apply_override(CaseConfig& config, const std::string& override_text) {
+// Applies "section.key=value". `geometry_case`: the file has [geometry], so
+// geometry.* keys apply and cavity.* keys do not (and the other way round).
+void apply_override(CaseConfig& config, KeyOrigins& origins, const std::string& override_text,
+                    bool geometry_case) {
   const Origin origin{fmt::format("--set {}", override_text), false};
   const auto equals = override_text.find('=');
   if (equals == std::string::npos) {
@@ -497,8 +827,36 @@ void apply_override(CaseConfig& config, const std::string& override_text) {
   }
   const std::string_view text = override_text;
   const std::string_view dotted = trimmed(text.substr(0, equals));
+  if (const KeyDescriptor* key = find_key(dotted); key && key->in_array) {
+    throw CaseError(fmt::format("{}: {} is a key of {} tables, which --set cannot change", origin.where,
+                                dotted, table_header(key->table())));
+  }
   const toml::table value = override_value(text.substr(equals + 1));
-  apply_setting(config, dotted, false, *value.get("v"), origin);
+  apply_setting(config, origins, dotted, 0, false, *value.get("v"), origin);
+  const std::string_view section = dotted.substr(0, dotted.find('.'));
+  if (section == "geometry" && !geometry_case) {
+    throw CaseError(fmt::format("{}: {} applies to cases with [geometry]; this case is a cavity "
+                                "(set cavity.* instead)", origin.where, dotted));
+  }
+  if (section == "cavity" && geometry_case) {
+    throw CaseError(fmt::format("{}: {} applies to [cavity] cases; this case has [geometry]",
+                                origin.where, dotted));
+  }
+}
+
+// Each profile time in (0, time.end], strictly increasing.
+void check_profile_times(const CaseConfig& config, const KeyOrigins& origins) {
+  const auto& times = config.output.profile_times;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!(times[i] > 0.0 && times[i] <= config.time.end)) {
+      origins.fail("output.profile_times",
+                   fmt::format("{} is not in (0, time.end = {}]", times[i], config.time.end));
+    }
+    if (i > 0 && times[i] <= times[i - 1]) {
+      origins.fail("output.profile_times",
+                   fmt::format("must be strictly increasing ({} follows {})", times[i], times[i - 1]));
+    }
+  }
 }
 
 }  // namespace
@@ -508,8 +866,28 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   CaseConfig config;
   config.file = file;
   config.name = file.stem().string();
-  apply_file(config, root);
-  for (const auto& override_text : overrides) apply_override(config, override_text);
+  KeyOrigins origins{file.string(), {}};
+  apply_file(config, origins, root);
+  const bool geometry_case = origins.has("geometry");
+  if (geometry_case && origins.has("cavity")) {
+    throw CaseError(fmt::format("{}: [geometry]: a case has either [cavity] or [geometry], not both "
+                                "([cavity] is at {})", origins.of("geometry"), origins.of("cavity")));
+  }
+  for (const auto& override_text : overrides) apply_override(config, origins, override_text, geometry_case);
+
+  if (geometry_case) {
+    for (const char* key : {"reference.velocity", "reference.length"}) {
+      if (!origins.has(key)) {
+        throw CaseError(fmt::format("{}: {} is required with [geometry]",
+                                    origins.of(origins.has("reference") ? "reference" : "geometry"), key));
+      }
+    }
+    check_geometry(config, origins);
+  } else {
+    apply_cavity_preset(config, origins);
+  }
+  check_profile_lines(config, origins);
+  check_profile_times(config, origins);
   return config;
 }
 

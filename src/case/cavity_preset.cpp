@@ -1,0 +1,31 @@
+#include "case/cavity_preset.hpp"
+
+#include <cmath>
+
+namespace eisph {
+
+void apply_cavity_preset(CaseConfig& config, const KeyOrigins& origins) {
+  const CaseConfig::Cavity& cavity = config.cavity;
+  const double side = cavity.length;
+  ChannelGeometry& geometry = config.geometry;
+  geometry = ChannelGeometry{};
+  geometry.dx = side / cavity.n;
+  geometry.dummy_layers = cavity.dummy_layers;
+  geometry.x_min = 0.0;
+  geometry.x_max = side;
+  geometry.lower.shape.y_of_x = [](double) { return 0.0; };
+  geometry.upper.shape.y_of_x = [side](double) { return side; };
+  geometry.upper.u = cavity.lid_velocity;
+  geometry.ends_own_corners = cavity.lid_corners == LidCorners::wall;
+
+  if (!origins.has("reference.velocity")) config.reference.velocity = std::abs(cavity.lid_velocity);
+  if (!origins.has("reference.length")) config.reference.length = side;
+
+  if (config.output.lines.empty()) {
+    const int points = config.output.profile_points;
+    config.output.lines = {{"vertical_centerline", {side / 2, 0.0}, {side / 2, side}, points},
+                           {"horizontal_centerline", {0.0, side / 2}, {side, side / 2}, points}};
+  }
+}
+
+}  // namespace eisph

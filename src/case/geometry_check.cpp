@@ -1,0 +1,366 @@
+#include "case/geometry_check.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eisph {
+namespace {
+
+// Which of the y values a polyline has at the x of a vertical segment.
+enum class Side { lowest, highest };
+
+double polyline_y(const std::vector<Point>& points, double x, Side side) {
+  if (x <= points.front()[0]) return points.front()[1];
+  if (x >= points.back()[0]) return points.back()[1];
+  std::optional<double> y;
+  const auto take = [&](double value) {
+    if (!y) {
+      y = value;
+    } else {
+      y = side == Side::highest ? std::max(*y, value) : std::min(*y, value);
+    }
+  };
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Point& a = points[i];
+    const Point& b = points[i + 1];
+    if (x < a[0] || x > b[0]) continue;
+    if (b[0] == a[0]) {
+      take(a[1]);
+      take(b[1]);
+    } else {
+      take(a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]));
+    }
+  }
+  return y.value_or(points.back()[1]);
+}
+
+// The wall's y at x; at a vertical step of a polyline the lowest or highest.
+double wall_y(const WallCurve& curve, double x, Side side) {
+  return curve.is_polyline() ? polyline_y(curve.points, x, side) : curve.y_of_x(x);
+}
+
+// The fluid's side of each wall: at a step, the lower wall's highest point and
+// the upper wall's lowest.
+double lower_y(const ChannelGeometry& g, double x) { return wall_y(g.lower.shape, x, Side::highest); }
+double upper_y(const ChannelGeometry& g, double x) { return wall_y(g.upper.shape, x, Side::lowest); }
+
+// from, ..., to in steps of at most `step`, both ends included.
+std::vector<double> samples(double from, double to, double step) {
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((to - from) / step)));
+  std::vector<double> xs(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) xs[i] = from + (to - from) * static_cast<double>(i) / static_cast<double>(n);
+  xs[n] = to;
+  return xs;
+}
+
+std::string shape_key(const KeyOrigins& origins, const std::string& wall) {
+  return origins.has(wall + ".points") ? wall + ".points" : wall + ".y";
+}
+
+std::string point_text(const Point& p) { return fmt::format("({}, {})", p[0], p[1]); }
+
+[[noreturn]] void require(const KeyOrigins& origins, const std::string& key, std::string_view when) {
+  throw CaseError(fmt::format("{}: {} is required {}", origins.of(key), key, when));
+}
+
+void check_extent(const ChannelGeometry& g, const KeyOrigins& origins) {
+  if (!origins.has("geometry.dx")) require(origins, "geometry.dx", "with [geometry]");
+  if (!(g.x_max > g.x_min)) {
+    origins.fail("geometry.x_max", fmt::format("must be > geometry.x_min = {} (it is {})", g.x_min, g.x_max));
+  }
+  if ((g.x_max - g.x_min) / g.dx < 4.0) {
+    origins.fail("geometry.dx", fmt::format("(x_max - x_min)/dx = {} must be >= 4", (g.x_max - g.x_min) / g.dx));
+  }
+}
+
+// One wall's own keys: y or points, a polyline from x_min to x_max whose x
+// never decreases, breaks (with y only) strictly inside and increasing.
+void check_wall_keys(const ChannelGeometry& g, const KeyOrigins& origins, const std::string& wall) {
+  const bool has_y = origins.has(wall + ".y");
+  const bool has_points = origins.has(wall + ".points");
+  if (has_y && has_points) origins.fail(wall + ".points", "give either y or points, not both");
+  if (!has_y && !has_points) {
+    throw CaseError(fmt::format("{}: {}.y or {}.points is required with [geometry]", origins.of(wall), wall, wall));
+  }
+  const WallCurve& curve = wall == "geometry.lower" ? g.lower.shape : g.upper.shape;
+  const double tolerance = 1e-9 * (g.x_max - g.x_min);
+  if (has_points) {
+    const auto& p = curve.points;
+    const std::string key = wall + ".points";
+    if (std::abs(p.front()[0] - g.x_min) > tolerance) {
+      origins.fail(key, fmt::format("the first point's x = {} must be geometry.x_min = {}", p.front()[0], g.x_min));
+    }
+    if (std::abs(p.back()[0] - g.x_max) > tolerance) {
+      origins.fail(key, fmt::format("the last point's x = {} must be geometry.x_max = {}", p.back()[0], g.x_max));
+    }
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (p[i][0] < p[i - 1][0]) {
+        origins.fail(key, fmt::format("x must never decrease: point {} {} follows {}", i + 1, point_text(p[i]),
+                                      point_text(p[i - 1])));
+      }
+    }
+    if (!curve.breaks.empty()) origins.fail(wall + ".breaks", "goes with y, not with points");
+  }
+  const auto& breaks = curve.breaks;
+  for (std::size_t i = 0; i < breaks.size(); ++i) {
+    if (!(breaks[i] > g.x_min && breaks[i] < g.x_max)) {
+      origins.fail(wall + ".breaks",
+                   fmt::format("{} is not strictly inside (x_min, x_max) = ({}, {})", breaks[i], g.x_min, g.x_max));
+    }
+    if (i > 0 && breaks[i] <= breaks[i - 1]) {
+      origins.fail(wall + ".breaks", fmt::format("must be increasing ({} follows {})", breaks[i], breaks[i - 1]));
+    }
+  }
+}
+
+// The walls sampled every dx/8: finite, the upper above the lower, the channel
+// at least 3 dx (the kernel support) high.
+void check_walls(const ChannelGeometry& g, const KeyOrigins& origins) {
+  check_wall_keys(g, origins, "geometry.lower");
+  check_wall_keys(g, origins, "geometry.upper");
+  const std::string lower_key = shape_key(origins, "geometry.lower");
+  const std::string upper_key = shape_key(origins, "geometry.upper");
+  for (const double x : samples(g.x_min, g.x_max, g.dx / 8)) {
+    const double low = lower_y(g, x);
+    const double high = upper_y(g, x);
+    if (!std::isfinite(low)) origins.fail(lower_key, fmt::format("is {} at x = {}", low, x));
+    if (!std::isfinite(high)) origins.fail(upper_key, fmt::format("is {} at x = {}", high, x));
+    if (!(high > low)) {
+      origins.fail(upper_key, fmt::format("the upper wall is not above the lower wall at x = {} "
+                                          "(lower y = {}, upper y = {})", x, low, high));
+    }
+    if (high - low < 3 * g.dx) {
+      origins.fail(upper_key, fmt::format("the channel is narrower than 3 dx = {} (the kernel support) at "
+                                          "x = {}: height {}", 3 * g.dx, x, high - low));
+    }
+  }
+}
+
+// The keys of an end that its type does not use are rejected.
+void check_end_keys(const ChannelEnd& end, const KeyOrigins& origins, const std::string& key) {
+  const auto unused = [&](const char* leaf, EndKind owner) {
+    if (end.kind != owner && origins.has(key + "." + leaf)) {
+      origins.fail(key + "." + leaf, fmt::format("applies to an end of type \"{}\"; {}.type is \"{}\"",
+                                                 to_string(owner), key, to_string(end.kind)));
+    }
+  };
+  unused("u", EndKind::inlet);
+  unused("v", EndKind::inlet);
+  unused("pressure", EndKind::outlet);
+  unused("velocity", EndKind::wall);
+}
+
+// An inlet or outlet end: the walls must meet it, i.e. lower(x) < upper(x) at
+// its x. With ends fixed at x_min and x_max, an inlet and an outlet always
+// bound the domain in x; what could still go wrong is a channel pinched shut
+// (or inverted) at the end itself, which would leave an inlet or outlet of no
+// (or negative) height: this catches that, before the sampling of the walls,
+// with a message about the end. For an inlet, u(y) and v(y) are then sampled
+// every dx/8 strictly inside the opening: finite, and u flowing into the
+// domain (>= 0 at the left end, <= 0 at the right).
+void check_open_end(const ChannelGeometry& g, const KeyOrigins& origins, const ChannelEnd& end,
+                    const std::string& key, double x, const ChannelEnd& other, const std::string& other_key) {
+  const std::string type_key = key + ".type";
+  const double low = lower_y(g, x);
+  const double high = upper_y(g, x);
+  if (!(std::isfinite(low) && std::isfinite(high) && low < high)) {
+    origins.fail(type_key, fmt::format("the walls do not bound the {} at x = {} (lower y = {}, upper y = {})",
+                                       to_string(end.kind), x, low, high));
+  }
+  if (end.kind != EndKind::inlet) return;
+  if (!end.inlet_u) require(origins, key + ".u", "for an inlet");
+  if (other.kind != EndKind::outlet) {
+    origins.fail(type_key, fmt::format("an inlet needs an outlet, and {}.type is \"{}\": mass cannot leave",
+                                       other_key, to_string(other.kind)));
+  }
+  const bool left = end.name == "left";
+  const std::vector<double> ys = samples(low, high, g.dx / 8);
+  for (std::size_t i = 1; i + 1 < ys.size(); ++i) {
+    const double y = ys[i];
+    const double u = end.inlet_u(y);
+    const double v = end.inlet_v ? end.inlet_v(y) : 0.0;
+    if (!std::isfinite(u)) origins.fail(key + ".u", fmt::format("is {} at y = {}", u, y));
+    if (!std::isfinite(v)) origins.fail(key + ".v", fmt::format("is {} at y = {}", v, y));
+    if (left ? u < 0 : u > 0) {
+      origins.fail(key + ".u", fmt::format("u = {} at y = {}: the {} inlet must flow into the domain (u {} 0)",
+                                           u, y, end.name, left ? ">=" : "<="));
+    }
+  }
+}
+
+void check_ends(const ChannelGeometry& g, const KeyOrigins& origins) {
+  check_end_keys(g.left, origins, "geometry.left");
+  check_end_keys(g.right, origins, "geometry.right");
+  const bool left_periodic = g.left.kind == EndKind::periodic;
+  const bool right_periodic = g.right.kind == EndKind::periodic;
+  if (left_periodic != right_periodic) {
+    const std::string key = left_periodic ? "geometry.left.type" : "geometry.right.type";
+    origins.fail(key, fmt::format("a periodic end needs the other end periodic too ({}.type is \"{}\")",
+                                  left_periodic ? "geometry.right" : "geometry.left",
+                                  to_string(left_periodic ? g.right.kind : g.left.kind)));
+  }
+  if (g.left.kind == EndKind::inlet || g.left.kind == EndKind::outlet) {
+    check_open_end(g, origins, g.left, "geometry.left", g.x_min, g.right, "geometry.right");
+  }
+  if (g.right.kind == EndKind::inlet || g.right.kind == EndKind::outlet) {
+    check_open_end(g, origins, g.right, "geometry.right", g.x_max, g.left, "geometry.left");
+  }
+}
+
+// After the walls are known to be fine: the two periodic ends match and the
+// period is a whole number of dx.
+void check_periodic(const ChannelGeometry& g, const KeyOrigins& origins) {
+  if (g.left.kind != EndKind::periodic) return;
+  const double length = g.x_max - g.x_min;
+  const double height_left = upper_y(g, g.x_min) - lower_y(g, g.x_min);
+  const double height_right = upper_y(g, g.x_max) - lower_y(g, g.x_max);
+  if (std::abs(height_left - height_right) > 1e-9 * std::max(height_left, height_right)) {
+    origins.fail("geometry.right.type", fmt::format("the periodic ends differ in height: {} at x_min, {} at x_max",
+                                                    height_left, height_right));
+  }
+  const double size = std::max(length, height_left);
+  if (std::abs(lower_y(g, g.x_min) - lower_y(g, g.x_max)) > 1e-9 * size) {
+    origins.fail("geometry.right.type", fmt::format("the periodic ends do not line up: the lower wall is at "
+                                                    "y = {} at x_min, {} at x_max",
+                                                    lower_y(g, g.x_min), lower_y(g, g.x_max)));
+  }
+  const double cells = length / g.dx;
+  if (std::abs(cells - std::round(cells)) > 1e-6 * cells) {
+    origins.fail("geometry.dx", fmt::format("the periodic length x_max - x_min = {} is not a multiple of "
+                                            "dx = {} ({} dx)", length, g.dx, cells));
+  }
+}
+
+double segment_distance(const Point& p, const Point& a, const Point& b) {
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double length2 = ex * ex + ey * ey;
+  double t = length2 > 0 ? ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / length2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p[0] - (a[0] + t * ex), p[1] - (a[1] + t * ey));
+}
+
+double polyline_distance(const Point& p, const std::vector<Point>& line) {
+  double distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) distance = std::min(distance, segment_distance(p, line[i], line[i + 1]));
+  return distance;
+}
+
+// A wall as a polyline: its points, or its curve sampled every dx/8.
+std::vector<Point> wall_polyline(const WallCurve& curve, const ChannelGeometry& g) {
+  if (curve.is_polyline()) return curve.points;
+  std::vector<Point> line;
+  for (const double x : samples(g.x_min, g.x_max, g.dx / 8)) line.push_back({x, curve.y_of_x(x)});
+  return line;
+}
+
+std::string gap_text(double gap, double dx, std::string_view other) {
+  return gap < 0 ? fmt::format("the body overlaps {}", other)
+                 : fmt::format("the body is {} from {}, closer than 2 dx = {}", gap, other, 2 * dx);
+}
+
+void check_bodies(const ChannelGeometry& g, const KeyOrigins& origins) {
+  const std::vector<Point> lower = wall_polyline(g.lower.shape, g);
+  const std::vector<Point> upper = wall_polyline(g.upper.shape, g);
+  for (std::size_t i = 0; i < g.bodies.size(); ++i) {
+    const CircleBody& body = g.bodies[i];
+    const std::string key = fmt::format("geometry.body[{}]", i + 1);
+    for (const char* leaf : {".center", ".radius"}) {
+      if (!origins.has(key + leaf)) require(origins, key + leaf, "for each [[geometry.body]]");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (g.bodies[j].name == body.name) {
+        origins.fail(key + ".name", fmt::format("\"{}\" is also the name of geometry.body[{}]", body.name, j + 1));
+      }
+    }
+    if (body.radius < 2 * g.dx) {
+      origins.fail(key + ".radius", fmt::format("= {}: must be >= 2 dx = {}", body.radius, 2 * g.dx));
+    }
+    const Point centre{body.x, body.y};
+    const std::string center_key = key + ".center";
+    if (!(body.x > g.x_min && body.x < g.x_max && body.y > lower_y(g, body.x) && body.y < upper_y(g, body.x))) {
+      origins.fail(center_key, fmt::format("the centre {} is outside the channel", point_text(centre)));
+    }
+    if (body.x - body.radius < g.x_min || body.x + body.radius > g.x_max) {
+      origins.fail(center_key, fmt::format("the body (centre {}, radius {}) reaches past x_min = {} or x_max = {}",
+                                           point_text(centre), body.radius, g.x_min, g.x_max));
+    }
+    const double lower_gap = polyline_distance(centre, lower) - body.radius;
+    if (lower_gap < 2 * g.dx) origins.fail(center_key, gap_text(lower_gap, g.dx, "the lower wall"));
+    const double upper_gap = polyline_distance(centre, upper) - body.radius;
+    if (upper_gap < 2 * g.dx) origins.fail(center_key, gap_text(upper_gap, g.dx, "the upper wall"));
+    for (std::size_t j = 0; j < i; ++j) {
+      const CircleBody& other = g.bodies[j];
+      const double gap = std::hypot(body.x - other.x, body.y - other.y) - body.radius - other.radius;
+      if (gap < 2 * g.dx) {
+        origins.fail(center_key, gap_text(gap, g.dx, fmt::format("geometry.body[{}] (\"{}\")", j + 1, other.name)));
+      }
+    }
+  }
+}
+
+bool file_name_safe(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+void check_geometry(const CaseConfig& config, const KeyOrigins& origins) {
+  const ChannelGeometry& g = config.geometry;
+  check_extent(g, origins);
+  check_ends(g, origins);
+  check_walls(g, origins);
+  check_periodic(g, origins);
+  check_bodies(g, origins);
+}
+
+void check_profile_lines(const CaseConfig& config, const KeyOrigins& origins) {
+  const ChannelGeometry& g = config.geometry;
+  const auto& lines = config.output.lines;
+  const double length = g.x_max - g.x_min;
+  const double x_mid = 0.5 * (g.x_min + g.x_max);
+  const double size = std::max(length, wall_y(g.upper.shape, x_mid, Side::highest) -
+                                           wall_y(g.lower.shape, x_mid, Side::lowest));
+  const double tolerance = 1e-9 * size;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const ProfileLine& line = lines[i];
+    const std::string key = fmt::format("output.line[{}]", i + 1);
+    if (origins.has(key)) {
+      for (const char* leaf : {".name", ".from", ".to"}) {
+        if (!origins.has(key + leaf)) require(origins, key + leaf, "for each [[output.line]]");
+      }
+    }
+    if (!file_name_safe(line.name)) {
+      origins.fail(key + ".name", fmt::format("\"{}\" must be a file-name-safe word (letters, digits, _ and -)",
+                                              line.name));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (lines[j].name == line.name) {
+        origins.fail(key + ".name", fmt::format("\"{}\" is also the name of output.line[{}]", line.name, j + 1));
+      }
+    }
+    for (const auto& [leaf, p] : {std::pair{".from", line.from}, std::pair{".to", line.to}}) {
+      const double x = p[0], y = p[1];
+      const bool inside_x = x >= g.x_min - tolerance && x <= g.x_max + tolerance;
+      const double xc = std::clamp(x, g.x_min, g.x_max);
+      const double low = wall_y(g.lower.shape, xc, Side::lowest);
+      const double high = wall_y(g.upper.shape, xc, Side::highest);
+      if (!inside_x || y < low - tolerance || y > high + tolerance) {
+        origins.fail(key + leaf,
+                     inside_x ? fmt::format("the point {} is outside the channel (at x = {} it spans y in [{}, {}])",
+                                            point_text(p), x, low, high)
+                              : fmt::format("the point {} is outside the channel (x in [{}, {}])", point_text(p),
+                                            g.x_min, g.x_max));
+      }
+    }
+  }
+}
+
+}  // namespace eisph
