@@ -883,6 +883,9 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
       }
     }
     check_geometry(config, origins);
+    for (ChannelEnd* end : {&config.geometry.left, &config.geometry.right}) {
+      if (end->kind == EndKind::inlet && !end->inlet_v) end->inlet_v = [](double) { return 0.0; };
+    }
   } else {
     apply_cavity_preset(config, origins);
   }

@@ -142,8 +142,10 @@ void check_walls(const ChannelGeometry& g, const KeyOrigins& origins) {
   }
 }
 
-// The keys of an end that its type does not use are rejected.
+// The keys of an end that its type does not use are rejected, unless --set
+// changed the type (then the file's keys for the old type are left unused).
 void check_end_keys(const ChannelEnd& end, const KeyOrigins& origins, const std::string& key) {
+  if (origins.of(key + ".type").starts_with("--set")) return;
   const auto unused = [&](const char* leaf, EndKind owner) {
     if (end.kind != owner && origins.has(key + "." + leaf)) {
       origins.fail(key + "." + leaf, fmt::format("applies to an end of type \"{}\"; {}.type is \"{}\"",
