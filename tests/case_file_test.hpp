@@ -41,12 +41,13 @@ class CaseFileTest : public ScratchDirTest {
     return error_of(write_case(text), overrides);
   }
 
-  // "<dir>/case.toml:N" where line N of `text` is the first that contains `piece`.
+  // "<dir>/case.toml:N" where line N of `text` is the line on which the first `piece` ends.
   std::string place_of(std::string_view text, std::string_view piece) const {
     const auto at = text.find(piece);
     EXPECT_NE(at, std::string_view::npos) << piece;
     int line = 1;
-    for (std::size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
+    const std::size_t end = at + (piece.empty() ? 0 : piece.size() - 1);
+    for (std::size_t i = 0; i < end && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
     return (dir_ / "case.toml").string() + ":" + std::to_string(line);
   }
 };

@@ -63,7 +63,10 @@ std::string shape_key(const KeyOrigins& origins, const std::string& wall) {
   return origins.has(wall + ".points") ? wall + ".points" : wall + ".y";
 }
 
-std::string point_text(const Point& p) { return fmt::format("({}, {})", p[0], p[1]); }
+// "nan", "inf" or "-inf" (fmt would write "-nan" for some NaNs).
+std::string non_finite(double value) { return std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf"; }
+
+std::string point_text(const Point& p) { return fmt::format("({:.6g}, {:.6g})", p[0], p[1]); }
 
 [[noreturn]] void require(const KeyOrigins& origins, const std::string& key, std::string_view when) {
   throw CaseError(fmt::format("{}: {} is required {}", origins.of(key), key, when));
@@ -72,10 +75,10 @@ std::string point_text(const Point& p) { return fmt::format("({}, {})", p[0], p[
 void check_extent(const ChannelGeometry& g, const KeyOrigins& origins) {
   if (!origins.has("geometry.dx")) require(origins, "geometry.dx", "with [geometry]");
   if (!(g.x_max > g.x_min)) {
-    origins.fail("geometry.x_max", fmt::format("must be > geometry.x_min = {} (it is {})", g.x_min, g.x_max));
+    origins.fail("geometry.x_max", fmt::format("must be > geometry.x_min = {:.6g} (it is {:.6g})", g.x_min, g.x_max));
   }
   if ((g.x_max - g.x_min) / g.dx < 4.0) {
-    origins.fail("geometry.dx", fmt::format("(x_max - x_min)/dx = {} must be >= 4", (g.x_max - g.x_min) / g.dx));
+    origins.fail("geometry.dx", fmt::format("(x_max - x_min)/dx = {:.6g} must be >= 4", (g.x_max - g.x_min) / g.dx));
   }
 }
 
@@ -94,10 +97,10 @@ void check_wall_keys(const ChannelGeometry& g, const KeyOrigins& origins, const 
     const auto& p = curve.points;
     const std::string key = wall + ".points";
     if (std::abs(p.front()[0] - g.x_min) > tolerance) {
-      origins.fail(key, fmt::format("the first point's x = {} must be geometry.x_min = {}", p.front()[0], g.x_min));
+      origins.fail(key, fmt::format("the first point's x = {:.6g} must be geometry.x_min = {:.6g}", p.front()[0], g.x_min));
     }
     if (std::abs(p.back()[0] - g.x_max) > tolerance) {
-      origins.fail(key, fmt::format("the last point's x = {} must be geometry.x_max = {}", p.back()[0], g.x_max));
+      origins.fail(key, fmt::format("the last point's x = {:.6g} must be geometry.x_max = {:.6g}", p.back()[0], g.x_max));
     }
     for (std::size_t i = 1; i < p.size(); ++i) {
       if (p[i][0] < p[i - 1][0]) {
@@ -111,33 +114,31 @@ void check_wall_keys(const ChannelGeometry& g, const KeyOrigins& origins, const 
   for (std::size_t i = 0; i < breaks.size(); ++i) {
     if (!(breaks[i] > g.x_min && breaks[i] < g.x_max)) {
       origins.fail(wall + ".breaks",
-                   fmt::format("{} is not strictly inside (x_min, x_max) = ({}, {})", breaks[i], g.x_min, g.x_max));
+                   fmt::format("{:.6g} is not strictly inside (x_min, x_max) = ({:.6g}, {:.6g})", breaks[i], g.x_min, g.x_max));
     }
     if (i > 0 && breaks[i] <= breaks[i - 1]) {
-      origins.fail(wall + ".breaks", fmt::format("must be increasing ({} follows {})", breaks[i], breaks[i - 1]));
+      origins.fail(wall + ".breaks", fmt::format("must be increasing ({:.6g} follows {:.6g})", breaks[i], breaks[i - 1]));
     }
   }
 }
 
-// The walls sampled every dx/8: finite, the upper above the lower, the channel
+// The walls (their keys checked) sampled every dx/8: finite, the upper above the lower, the channel
 // at least 3 dx (the kernel support) high.
 void check_walls(const ChannelGeometry& g, const KeyOrigins& origins) {
-  check_wall_keys(g, origins, "geometry.lower");
-  check_wall_keys(g, origins, "geometry.upper");
   const std::string lower_key = shape_key(origins, "geometry.lower");
   const std::string upper_key = shape_key(origins, "geometry.upper");
   for (const double x : samples(g.x_min, g.x_max, g.dx / 8)) {
     const double low = lower_y(g, x);
     const double high = upper_y(g, x);
-    if (!std::isfinite(low)) origins.fail(lower_key, fmt::format("is {} at x = {}", low, x));
-    if (!std::isfinite(high)) origins.fail(upper_key, fmt::format("is {} at x = {}", high, x));
+    if (!std::isfinite(low)) origins.fail(lower_key, fmt::format("is {} at x = {:.6g}", non_finite(low), x));
+    if (!std::isfinite(high)) origins.fail(upper_key, fmt::format("is {} at x = {:.6g}", non_finite(high), x));
     if (!(high > low)) {
-      origins.fail(upper_key, fmt::format("the upper wall is not above the lower wall at x = {} "
-                                          "(lower y = {}, upper y = {})", x, low, high));
+      origins.fail(upper_key, fmt::format("the upper wall is not above the lower wall at x = {:.6g} "
+                                          "(lower y = {:.6g}, upper y = {:.6g})", x, low, high));
     }
     if (high - low < 3 * g.dx) {
-      origins.fail(upper_key, fmt::format("the channel is narrower than 3 dx = {} (the kernel support) at "
-                                          "x = {}: height {}", 3 * g.dx, x, high - low));
+      origins.fail(upper_key, fmt::format("the channel is narrower than 3 dx = {:.6g} (the kernel support) at "
+                                          "x = {:.6g}: height {:.6g}", 3 * g.dx, x, high - low));
     }
   }
 }
@@ -171,8 +172,10 @@ void check_open_end(const ChannelGeometry& g, const KeyOrigins& origins, const C
   const std::string type_key = key + ".type";
   const double low = lower_y(g, x);
   const double high = upper_y(g, x);
-  if (!(std::isfinite(low) && std::isfinite(high) && low < high)) {
-    origins.fail(type_key, fmt::format("the walls do not bound the {} at x = {} (lower y = {}, upper y = {})",
+  if (!std::isfinite(low)) origins.fail(shape_key(origins, "geometry.lower"), fmt::format("is {} at x = {:.6g}", non_finite(low), x));
+  if (!std::isfinite(high)) origins.fail(shape_key(origins, "geometry.upper"), fmt::format("is {} at x = {:.6g}", non_finite(high), x));
+  if (!(low < high)) {
+    origins.fail(type_key, fmt::format("the walls do not bound the {} at x = {:.6g} (lower y = {:.6g}, upper y = {:.6g})",
                                        to_string(end.kind), x, low, high));
   }
   if (end.kind != EndKind::inlet) return;
@@ -187,10 +190,10 @@ void check_open_end(const ChannelGeometry& g, const KeyOrigins& origins, const C
     const double y = ys[i];
     const double u = end.inlet_u(y);
     const double v = end.inlet_v ? end.inlet_v(y) : 0.0;
-    if (!std::isfinite(u)) origins.fail(key + ".u", fmt::format("is {} at y = {}", u, y));
-    if (!std::isfinite(v)) origins.fail(key + ".v", fmt::format("is {} at y = {}", v, y));
+    if (!std::isfinite(u)) origins.fail(key + ".u", fmt::format("is {} at y = {:.6g}", non_finite(u), y));
+    if (!std::isfinite(v)) origins.fail(key + ".v", fmt::format("is {} at y = {:.6g}", non_finite(v), y));
     if (left ? u < 0 : u > 0) {
-      origins.fail(key + ".u", fmt::format("u = {} at y = {}: the {} inlet must flow into the domain (u {} 0)",
+      origins.fail(key + ".u", fmt::format("u = {:.6g} at y = {:.6g}: the {} inlet must flow into the domain (u {} 0)",
                                            u, y, end.name, left ? ">=" : "<="));
     }
   }
@@ -223,19 +226,19 @@ void check_periodic(const ChannelGeometry& g, const KeyOrigins& origins) {
   const double height_left = upper_y(g, g.x_min) - lower_y(g, g.x_min);
   const double height_right = upper_y(g, g.x_max) - lower_y(g, g.x_max);
   if (std::abs(height_left - height_right) > 1e-9 * std::max(height_left, height_right)) {
-    origins.fail("geometry.right.type", fmt::format("the periodic ends differ in height: {} at x_min, {} at x_max",
+    origins.fail("geometry.right.type", fmt::format("the periodic ends differ in height: {:.6g} at x_min, {:.6g} at x_max",
                                                     height_left, height_right));
   }
   const double size = std::max(length, height_left);
   if (std::abs(lower_y(g, g.x_min) - lower_y(g, g.x_max)) > 1e-9 * size) {
     origins.fail("geometry.right.type", fmt::format("the periodic ends do not line up: the lower wall is at "
-                                                    "y = {} at x_min, {} at x_max",
+                                                    "y = {:.6g} at x_min, {:.6g} at x_max",
                                                     lower_y(g, g.x_min), lower_y(g, g.x_max)));
   }
   const double cells = length / g.dx;
   if (std::abs(cells - std::round(cells)) > 1e-6 * cells) {
-    origins.fail("geometry.dx", fmt::format("the periodic length x_max - x_min = {} is not a multiple of "
-                                            "dx = {} ({} dx)", length, g.dx, cells));
+    origins.fail("geometry.dx", fmt::format("the periodic length x_max - x_min = {:.6g} is not a multiple of "
+                                            "dx = {:.6g} ({:.6g} dx)", length, g.dx, cells));
   }
 }
 
@@ -263,7 +266,7 @@ std::vector<Point> wall_polyline(const WallCurve& curve, const ChannelGeometry& 
 
 std::string gap_text(double gap, double dx, std::string_view other) {
   return gap < 0 ? fmt::format("the body overlaps {}", other)
-                 : fmt::format("the body is {} from {}, closer than 2 dx = {}", gap, other, 2 * dx);
+                 : fmt::format("the body is {:.6g} from {}, closer than 2 dx = {:.6g}", gap, other, 2 * dx);
 }
 
 void check_bodies(const ChannelGeometry& g, const KeyOrigins& origins) {
@@ -281,7 +284,7 @@ void check_bodies(const ChannelGeometry& g, const KeyOrigins& origins) {
       }
     }
     if (body.radius < 2 * g.dx) {
-      origins.fail(key + ".radius", fmt::format("= {}: must be >= 2 dx = {}", body.radius, 2 * g.dx));
+      origins.fail(key + ".radius", fmt::format("= {:.6g}: must be >= 2 dx = {:.6g}", body.radius, 2 * g.dx));
     }
     const Point centre{body.x, body.y};
     const std::string center_key = key + ".center";
@@ -317,6 +320,8 @@ bool file_name_safe(const std::string& name) {
 void check_geometry(const CaseConfig& config, const KeyOrigins& origins) {
   const ChannelGeometry& g = config.geometry;
   check_extent(g, origins);
+  check_wall_keys(g, origins, "geometry.lower");
+  check_wall_keys(g, origins, "geometry.upper");
   check_ends(g, origins);
   check_walls(g, origins);
   check_periodic(g, origins);
@@ -356,9 +361,9 @@ void check_profile_lines(const CaseConfig& config, const KeyOrigins& origins) {
       const double high = wall_y(g.upper.shape, xc, Side::highest);
       if (!inside_x || y < low - tolerance || y > high + tolerance) {
         origins.fail(key + leaf,
-                     inside_x ? fmt::format("the point {} is outside the channel (at x = {} it spans y in [{}, {}])",
+                     inside_x ? fmt::format("the point {} is outside the channel (at x = {:.6g} it spans y in [{:.6g}, {:.6g}])",
                                             point_text(p), x, low, high)
-                              : fmt::format("the point {} is outside the channel (x in [{}, {}])", point_text(p),
+                              : fmt::format("the point {} is outside the channel (x in [{:.6g}, {:.6g}])", point_text(p),
                                             g.x_min, g.x_max));
       }
     }
