@@ -1,7 +1,7 @@
 // Tests of the cavity geometry and of the wall boundary: particle counts,
 // dummy links, lid velocity, the copy and mirror dummy-velocity rules, and the
 // pressure prolongation.
-#include "boundary/wall_boundary.hpp"
+#include "boundary/boundary_conditions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ TEST(WallCavity, ParticleCounts) {
   three.dummy_layers = 3;
   EXPECT_EQ(make_cavity(three).size(), 67u * 67u);
 
-  const WallBoundary wb(p60, DummyVelocityRule::copy);
+  const BoundaryConditions wb(p60, DummyVelocityRule::copy);
   EXPECT_EQ(wb.unknown_particles().size(), 3721u);  // fluid + boundary
   EXPECT_EQ(wb.pressure_prolongation().rows(), 4761);
   EXPECT_EQ(wb.pressure_prolongation().cols(), 3721);
@@ -75,7 +75,7 @@ TEST(WallCavity, KindsFollowTheLattice) {
 TEST(WallDummyLinks, EveryDummyLinksToTheNearestBoundaryNode) {
   const int n = 10;
   const ParticleSet p = make_cavity(cavity(n));
-  const WallBoundary wb(p, DummyVelocityRule::copy);  // throws if a dummy is unlinked
+  const BoundaryConditions wb(p, DummyVelocityRule::copy);  // throws if a dummy is unlinked
   std::size_t corner_dummies = 0;
   for (std::size_t d = 0; d < p.size(); ++d) {
     if (p.kind[d] != ParticleKind::dummy) {
@@ -109,10 +109,10 @@ TEST(WallDummyLinks, UnlinkedDummyIsRejected) {
   ParticleSet p = make_cavity(cavity(6));
   const auto d = static_cast<std::size_t>(std::find(p.kind.begin(), p.kind.end(), ParticleKind::dummy) - p.kind.begin());
   p.link[d] = -1;
-  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::copy), std::runtime_error);
+  EXPECT_THROW(BoundaryConditions(p, DummyVelocityRule::copy), std::runtime_error);
   // Linked to a fluid particle: also rejected.
   p.link[d] = static_cast<int>(std::find(p.kind.begin(), p.kind.end(), ParticleKind::fluid) - p.kind.begin());
-  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::copy), std::runtime_error);
+  EXPECT_THROW(BoundaryConditions(p, DummyVelocityRule::copy), std::runtime_error);
 }
 
 // Wall velocities, and the copy rule after apply_velocity on fields filled with a marker.
@@ -125,7 +125,7 @@ void check_lid(bool corners_move_with_lid) {
     const bool corner = i == 0 || i == n;
     return j == n && (!corner || corners_move_with_lid) ? lid : 0.0;
   };
-  const WallBoundary wb(p, DummyVelocityRule::copy);
+  const BoundaryConditions wb(p, DummyVelocityRule::copy);
   Eigen::VectorXd u = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(p.size()), marker), v = u;
   wb.apply_velocity(u, v);
   std::size_t moving = 0;
@@ -133,28 +133,32 @@ void check_lid(bool corners_move_with_lid) {
     const auto e = static_cast<Eigen::Index>(a);
     const long i = node(p, p.x[a]), j = node(p, p.y[a]);
     switch (p.kind[a]) {
+      case ParticleKind::inlet:
+      case ParticleKind::outlet:
+        ADD_FAILURE() << "the cavity has no inlet or outlet";
+        break;
       case ParticleKind::fluid:
         EXPECT_EQ(u[e], marker);  // untouched
         EXPECT_EQ(v[e], marker);
         break;
       case ParticleKind::boundary:
-        EXPECT_EQ(p.wall_u[a], wall_u(i, j)) << "(" << i << ", " << j << ")";
-        EXPECT_EQ(p.wall_v[a], 0.0);
+        EXPECT_EQ(p.prescribed_u[a], wall_u(i, j)) << "(" << i << ", " << j << ")";
+        EXPECT_EQ(p.prescribed_v[a], 0.0);
         EXPECT_EQ(u[e], wall_u(i, j)) << "(" << i << ", " << j << ")";
         EXPECT_EQ(v[e], 0.0);
-        if (p.wall_u[a] != 0) ++moving;
+        if (p.prescribed_u[a] != 0) ++moving;
         break;
       case ParticleKind::dummy: {
         // Copy rule: u_dummy = u_wall(link).
         const auto l = static_cast<std::size_t>(p.link[a]);
         EXPECT_EQ(u[e], wall_u(node(p, p.x[l]), node(p, p.y[l]))) << "(" << i << ", " << j << ")";
         EXPECT_EQ(v[e], 0.0) << "(" << i << ", " << j << ")";
-        EXPECT_EQ(p.wall_u[a], 0.0);
+        EXPECT_EQ(p.prescribed_u[a], 0.0);
         break;
       }
     }
     if (p.kind[a] == ParticleKind::fluid) {
-      EXPECT_EQ(p.wall_u[a], 0.0);
+      EXPECT_EQ(p.prescribed_u[a], 0.0);
     }
   }
   // N-1 lid particles, or N+1 with the corners.
@@ -171,7 +175,7 @@ TEST(WallMirror, OddExtensionBelowTheBottomWall) {
   const int n = 10;
   const double b = 0.8, c = -0.35;
   const ParticleSet p = make_cavity(cavity(n));
-  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  const BoundaryConditions wb(p, DummyVelocityRule::mirror);
   ASSERT_EQ(wb.rule(), DummyVelocityRule::mirror);
   Eigen::VectorXd u(static_cast<Eigen::Index>(p.size())), v(u.size());
   for (std::size_t a = 0; a < p.size(); ++a) {
@@ -216,7 +220,7 @@ TEST(WallMirror, LinearExtensionThroughTheLidVelocity) {
   const int n = 10;
   const double lid = 1.5, b = 2.0;
   const ParticleSet p = make_cavity(cavity(n, false, lid));
-  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  const BoundaryConditions wb(p, DummyVelocityRule::mirror);
   Eigen::VectorXd u(static_cast<Eigen::Index>(p.size())), v = Eigen::VectorXd::Zero(u.size());
   for (std::size_t a = 0; a < p.size(); ++a) u[static_cast<Eigen::Index>(a)] = lid + b * (p.y[a] - 1.0);
   wb.apply_velocity(u, v);
@@ -232,21 +236,35 @@ TEST(WallMirror, LinearExtensionThroughTheLidVelocity) {
   EXPECT_EQ(checked, 4u * static_cast<std::size_t>(n - 1));
 }
 
-TEST(WallMirror, MissingMirrorParticleIsReported) {
-  // A wall particle at the origin with a dummy to its left and nothing to its right.
+TEST(WallMirror, OffLatticeMirrorPointIsInterpolated) {
+  // A flat wall y = 0 on a lattice, and one dummy off the lattice, below the
+  // wall particle at the origin: its mirror point (-0.3 dx, dx) has no
+  // particle, so the rule interpolates there (MLS, exact for linear fields).
   ParticleSet p;
   p.dx = 0.1;
-  const int wall = p.add(0.0, 0.0, 0.01, ParticleKind::boundary);
-  const int d = p.add(-0.1, 0.0, 0.01, ParticleKind::dummy);
+  int wall = -1;
+  for (int j = 0; j <= 6; ++j)
+    for (int i = -6; i <= 6; ++i) {
+      const int a = p.add(i * p.dx, j * p.dx, p.dx * p.dx, j == 0 ? ParticleKind::boundary : ParticleKind::fluid);
+      if (j == 0) p.prescribed_u[static_cast<std::size_t>(a)] = 1.0 + 2.0 * i * p.dx;  // the field below, on the wall
+      if (i == 0 && j == 0) wall = a;
+    }
+  const int d = p.add(0.3 * p.dx, -p.dx, p.dx * p.dx, ParticleKind::dummy);
   p.link[static_cast<std::size_t>(d)] = wall;
-  EXPECT_NO_THROW(WallBoundary(p, DummyVelocityRule::copy));
-  EXPECT_THROW(WallBoundary(p, DummyVelocityRule::mirror), std::runtime_error);
+  const BoundaryConditions bc(p, DummyVelocityRule::mirror);
+  EXPECT_EQ(bc.interpolated_mirror_points(), 1u);
+  const auto n = static_cast<Eigen::Index>(p.size());
+  Eigen::VectorXd u(n), v = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index a = 0; a < n; ++a) u[a] = 1.0 + 2.0 * p.x[static_cast<std::size_t>(a)] + 3.0 * p.y[static_cast<std::size_t>(a)];
+  bc.apply_velocity(u, v);
+  const double mirror_value = 1.0 + 2.0 * (-0.03) + 3.0 * 0.1;  // u at (-0.3 dx, dx)
+  EXPECT_NEAR(u[d], 2.0 * 1.0 - mirror_value, 1e-10);
 }
 
 TEST(WallPressure, ProlongationCopiesTheLinkedUnknown) {
   const int n = 10;
   const ParticleSet p = make_cavity(cavity(n));
-  const WallBoundary wb(p, DummyVelocityRule::mirror);
+  const BoundaryConditions wb(p, DummyVelocityRule::mirror);
   const auto& unknowns = wb.unknown_particles();
   const auto& unknown_of = wb.unknown_of_particle();
   ASSERT_EQ(unknown_of.size(), p.size());

@@ -162,8 +162,8 @@ TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
     for (std::size_t a = 0; a < particles.size(); ++a) {
       const auto i = static_cast<Eigen::Index>(a);
       if (particles.kind[a] == ParticleKind::boundary) {
-        EXPECT_EQ(s.u[i], particles.wall_u[a]);
-        EXPECT_EQ(s.v[i], particles.wall_v[a]);
+        EXPECT_EQ(s.u[i], particles.prescribed_u[a]);
+        EXPECT_EQ(s.v[i], particles.prescribed_v[a]);
       }
       if (particles.kind[a] == ParticleKind::fluid) {
         mean += particles.volume[a] * s.p[i];

@@ -121,7 +121,7 @@ TEST_F(IoTest, SnapshotRejectsUnwritableDirectory) {
 }
 
 TEST_F(IoTest, ProfileCsvRoundTrips) {
-  const LineProfile profile{{0.0, 0.5, 1.0}, {0.25, 0.25, 0.25}, {1.0 / 3.0, -0.125, 12345.6789}, {0, 1e-12, -2}, {7, 8, 9}};
+  const LineProfile profile{{0.0, 0.5, 1.0}, {0.25, 0.25, 0.25}, {1.0 / 3.0, -0.125, 12345.6789}, {0, 1e-12, -2}, {7, 8, 9}, {}};
   const fs::path path = dir_ / "sub" / "profile.csv";
   write_profile_csv(path, profile);
   EXPECT_FALSE(has_tmp_file(dir_));

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "boundary/wall_boundary.hpp"
+#include "boundary/boundary_conditions.hpp"
 #include "geometry/cavity.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "neighbours/neighbour_pairs.hpp"
@@ -44,7 +44,7 @@ CavitySystem cavity_system(int n) {
   const QuarticKernel kernel(config.kernel.h_over_dx * p.dx);
   const NeighbourPairs pairs = find_neighbour_pairs(p, kernel);
   const SparseMatrix laplacian = build_laplacian(p, pairs, config.kernel.eta_over_h * kernel.h());
-  const WallBoundary boundary(p, config.solver.dummy_velocity);
+  const BoundaryConditions boundary(p, config.solver.dummy_velocity);
   PressureSystem system = fold_pressure_system(laplacian, boundary, p);
   const std::vector<int> unknowns = boundary.unknown_particles();
   return {std::move(p), unknowns, std::move(system.A), std::move(system.A_s), std::move(system.mean_weights)};

@@ -69,6 +69,7 @@ void ProgressReporter::log_line(const StepReport& report) {
   line += fmt::format("   elapsed {}", format_duration(elapsed));
   if (const double f = progress(report); f > 0)
     line += fmt::format(", about {} left", format_duration(elapsed * (1 - f) / f));
+  if (!report.monitor.empty()) line += "\n  " + report.monitor;
   fmt::print(log_, "{}\n", line);
   std::fflush(log_);
 }

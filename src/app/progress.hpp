@@ -15,6 +15,7 @@ struct StepReport {
   double steady_tolerance = 0;     // 0: no steady stop
   int pressure_iterations = 0;     // 0 for a direct solve
   double pressure_residual = 0;    // relative residual of the pressure solve
+  std::string monitor;             // more to log (mass balance, forces): a line of its own when set
 };
 
 // log_line(): one line to `log` (stdout by default) such as

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,11 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/progress.hpp"
+#include "geometry/fluid_region.hpp"
 #include "io/checkpoint.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_output.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "solver/eisph_solver.hpp"
+#include "solver/surface_diagnostics.hpp"
 
 namespace eisph {
 
@@ -29,32 +33,44 @@ std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
 
 // A straight line of sample points and its interpolation matrix (built once).
+// Points in a solid (a body the line crosses) are kept with in_fluid = 0 and nan values.
 struct LineProbe {
   std::string name;
   std::vector<SamplePoint> points;
-  SparseMatrix interpolation;
+  std::vector<double> in_fluid;
+  SparseMatrix interpolation;  // rows of the in-fluid points only
 
   LineProfile sample(const FlowState& s) const {
-    const auto to_std = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
     LineProfile profile;
-    for (const auto& pt : points) {
-      profile.x.push_back(pt.x);
-      profile.y.push_back(pt.y);
+    const Eigen::VectorXd u = interpolation * s.u, v = interpolation * s.v, p = interpolation * s.p;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Eigen::Index k = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      profile.x.push_back(points[i].x);
+      profile.y.push_back(points[i].y);
+      const bool inside = in_fluid[i] > 0;
+      profile.u.push_back(inside ? u[k] : nan);
+      profile.v.push_back(inside ? v[k] : nan);
+      profile.p.push_back(inside ? p[k] : nan);
+      if (inside) ++k;
     }
-    profile.u = to_std(interpolation * s.u);
-    profile.v = to_std(interpolation * s.v);
-    profile.p = to_std(interpolation * s.p);
+    profile.in_fluid = in_fluid;
     return profile;
   }
 };
 
-LineProbe make_line(const EisphSolver& solver, std::string name, SamplePoint from, SamplePoint to, int count) {
-  LineProbe probe{std::move(name), {}, {}};
-  for (int k = 0; k < count; ++k) {
-    const double s = static_cast<double>(k) / (count - 1);
-    probe.points.push_back({from.x + s * (to.x - from.x), from.y + s * (to.y - from.y)});
+LineProbe make_line(const EisphSolver& solver, const ChannelGeometry& geometry, const ProfileLine& line) {
+  LineProbe probe{line.name, {}, {}, {}};
+  std::vector<SamplePoint> inside;
+  for (int k = 0; k < line.points; ++k) {
+    const double s = static_cast<double>(k) / (line.points - 1);
+    const SamplePoint pt{line.from[0] + s * (line.to[0] - line.from[0]), line.from[1] + s * (line.to[1] - line.from[1])};
+    probe.points.push_back(pt);
+    const bool fluid = in_fluid(geometry, pt.x, pt.y, 1e-9 * geometry.dx);
+    probe.in_fluid.push_back(fluid ? 1.0 : 0.0);
+    if (fluid) inside.push_back(pt);
   }
-  probe.interpolation = build_mls_interpolation(solver.particles(), solver.kernel(), probe.points);
+  probe.interpolation = build_mls_interpolation(solver.particles(), solver.kernel(), inside);
   return probe;
 }
 
@@ -67,6 +83,9 @@ struct RunRecord {
   long poisson_iterations_total = 0;
   int poisson_iterations_max = 0;
   double poisson_residual_max = 0, incompatible_max = 0;
+  std::vector<SurfaceForce> forces;  // at the last monitor
+  MassBalance mass;
+  double mass_imbalance_max_late = 0;  // max |imbalance| over the second half of the run
 };
 
 class CaseRun {
@@ -77,14 +96,21 @@ class CaseRun {
         solver_(config),
         restart_step_(restart.empty() ? -1 : restore(restart)),
         snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
-        kinds_(solver_.particles().size()) {
+        kinds_(solver_.particles().size()),
+        diagnostics_(solver_.particles(), solver_.kernel(), config.fluid.rho, config.fluid.nu),
+        forces_log_(out_ / "forces.csv",
+                    "time,step,group,Fx_pressure,Fy_pressure,Fx_viscous,Fy_viscous,Fx,Fy,Cd,Cl", restart_step_ >= 0),
+        mass_log_(diagnostics_.has_open_boundaries()
+                      ? std::make_unique<CsvLog>(out_ / "mass_balance.csv", "time,step,inflow,outflow,imbalance",
+                                                 restart_step_ >= 0)
+                      : nullptr) {
     const auto& particles = solver_.particles();
     std::transform(particles.kind.begin(), particles.kind.end(), kinds_.begin(),
                    [](ParticleKind k) { return static_cast<int>(k); });
-    const double L = config.cavity.length;
-    const int n = config.output.profile_points;
-    probes_.push_back(make_line(solver_, "vertical_centerline", {L / 2, 0}, {L / 2, L}, n));
-    probes_.push_back(make_line(solver_, "horizontal_centerline", {0, L / 2}, {L, L / 2}, n));
+    for (const auto& line : config.output.lines) probes_.push_back(make_line(solver_, config.geometry, line));
+    while (next_profile_time_ < config.output.profile_times.size() &&
+           config.output.profile_times[next_profile_time_] < solver_.state().time + 0.5 * solver_.dt())
+      ++next_profile_time_;  // a restart: times already passed
   }
 
   int run() {
@@ -93,13 +119,17 @@ class CaseRun {
     progress.message(fmt::format("eisph {}: case '{}' from {}", EISPH_VERSION, c.name, c.file.string()));
     const auto& particles = solver_.particles();
     progress.message(fmt::format(
-        "  particles: {} ({} fluid, {} boundary, {} dummy), {} neighbour pairs; dt = {:.4e} s; set-up {:.2f} s "
-        "(pressure solver '{}' {:.2f} s)",
+        "  particles: {} ({} fluid, {} boundary, {} inlet, {} outlet, {} dummy), {} neighbour pairs; dt = {:.4e} s; "
+        "set-up {:.2f} s (pressure solver '{}' {:.2f} s)",
         particles.size(), particles.count(ParticleKind::fluid), particles.count(ParticleKind::boundary),
-        particles.count(ParticleKind::dummy), solver_.neighbour_pairs(), solver_.dt(), solver_.setup_seconds(),
-        to_string(c.solver.pressure_solver), solver_.poisson_setup_seconds()));
-    progress.message(fmt::format("  projection {}, dummy velocity rule {}, writing to {}", to_string(c.solver.projection),
-                                 to_string(c.solver.dummy_velocity), out_.string()));
+        particles.count(ParticleKind::inlet), particles.count(ParticleKind::outlet), particles.count(ParticleKind::dummy),
+        solver_.neighbour_pairs(), solver_.dt(), solver_.setup_seconds(), to_string(c.solver.pressure_solver),
+        solver_.poisson_setup_seconds()));
+    progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
+                                 to_string(c.solver.projection), to_string(c.solver.dummy_velocity),
+                                 to_string(c.solver.outlet_pressure),
+                                 solver_.pressure_singular() ? "zero mean (closed domain)" : "set by the outlet",
+                                 out_.string()));
 
     if (restart_step_ >= 0)
       progress.message(fmt::format("  restarted from step {}, t = {:.6g} s", restart_step_, solver_.state().time));
@@ -113,6 +143,7 @@ class CaseRun {
     StepReport report;
     report.end_time = c.time.end;
     report.steady_tolerance = c.time.steady_tolerance;
+    if (restart_step_ < 0) monitor(solver_.state(), report);  // the t = 0 row
     // Stop when the next step would pass the end time by more than half a step.
     while (solver_.state().time + 0.5 * solver_.dt() < c.time.end) {
       last_good = solver_.state();
@@ -143,7 +174,11 @@ class CaseRun {
         record_.steady_time = s.time;
         record_.status = "steady";
       }
-      if (s.step % c.output.log_every == 0 || steady) progress.log_line(report);
+      if (s.step % c.output.log_every == 0 || steady) {
+        monitor(s, report);
+        progress.log_line(report);
+      }
+      write_timed_profiles(s);
       progress.update_bar(report);
       if (s.time >= next_snapshot - 1e-9 * c.time.end) {
         write_snapshot(s);
@@ -162,7 +197,9 @@ class CaseRun {
     progress.finish();
     const FlowState& final_state = status == run_diverged ? last_good : solver_.state();
     if (status != run_diverged) write_snapshot(final_state);
-    write_profiles(final_state);
+    monitor(final_state, report);
+    write_profiles(final_state, "");
+    write_surface_pressure(final_state);
     const double wall = progress.elapsed_seconds();
     write_summary(final_state, wall);
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
@@ -200,6 +237,65 @@ class CaseRun {
     last_snapshot_step_ = s.step;
   }
 
+  // Forces on every wall group and the mass balance: to forces.csv,
+  // mass_balance.csv, the record and the next log line.
+  void monitor(const FlowState& s, StepReport& report) {
+    const double u = solver_.reference_velocity(), l = solver_.reference_length();
+    const double dynamic = 0.5 * config_.fluid.rho * u * u * l;  // force scale per unit depth
+    record_.forces = diagnostics_.forces(s);
+    std::string text;
+    for (const auto& f : record_.forces) {
+      forces_log_.row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
+                                  s.step, f.group, f.pressure_x, f.pressure_y, f.viscous_x, f.viscous_y, f.x(), f.y(),
+                                  f.x() / dynamic, f.y() / dynamic));
+      if (is_body(f.group)) text += fmt::format("{}: Cd = {:.5g}, Cl = {:.4g}   ", f.group, f.x() / dynamic, f.y() / dynamic);
+    }
+    if (mass_log_) {
+      record_.mass = diagnostics_.mass_balance(s);
+      mass_log_->row(fmt::format("{:.10g},{},{:.10g},{:.10g},{:.6e}", s.time, s.step, record_.mass.inflow,
+                                 record_.mass.outflow, record_.mass.imbalance()));
+      if (s.time >= 0.5 * config_.time.end || record_.steady)
+        record_.mass_imbalance_max_late = std::max(record_.mass_imbalance_max_late, std::abs(record_.mass.imbalance()));
+      text += fmt::format("mass: in {:.6e}, out {:.6e} m^2/s ({:+.2e})", record_.mass.inflow, record_.mass.outflow,
+                          record_.mass.imbalance());
+    }
+    report.monitor = text;
+  }
+
+  bool is_body(const std::string& group) const {
+    const auto& bodies = config_.geometry.bodies;
+    return std::any_of(bodies.begin(), bodies.end(), [&](const CircleBody& b) { return b.name == group; });
+  }
+
+  // Profiles at the case's output.profile_times (the first step at or past each).
+  void write_timed_profiles(const FlowState& s) {
+    const auto& times = config_.output.profile_times;
+    while (next_profile_time_ < times.size() && s.time >= times[next_profile_time_] - 0.5 * solver_.dt()) {
+      write_profiles(s, fmt::format("_t{:g}", times[next_profile_time_]));
+      ++next_profile_time_;
+    }
+  }
+
+  // The pressure on each body's surface against the angle from its front point.
+  void write_surface_pressure(const FlowState& s) const {
+    const double u = solver_.reference_velocity();
+    for (const auto& body : config_.geometry.bodies) {
+      const SurfacePressure sp = diagnostics_.surface_pressure(s, body.name);
+      std::vector<double> cp;
+      for (const double p : sp.p) cp.push_back(p / (0.5 * config_.fluid.rho * u * u));
+      std::vector<std::size_t> order(sp.p.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sp.theta_deg[a] < sp.theta_deg[b]; });
+      const auto sorted = [&](const std::vector<double>& f) {
+        std::vector<double> out;
+        for (const std::size_t k : order) out.push_back(f[k]);
+        return out;
+      };
+      write_csv(out_ / "profiles" / (body.name + "_surface.csv"), {"theta_deg", "x", "y", "p", "Cp"},
+                {sorted(sp.theta_deg), sorted(sp.x), sorted(sp.y), sorted(sp.p), sorted(cp)});
+    }
+  }
+
   // Loads a checkpoint into the solver; returns its step. Throws RestartError.
   long restore(const fs::path& file) {
     Checkpoint c;
@@ -218,8 +314,8 @@ class CaseRun {
     return c.step;
   }
 
-  void write_profiles(const FlowState& s) const {
-    for (const auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + ".csv"), probe.sample(s));
+  void write_profiles(const FlowState& s, const std::string& suffix) const {
+    for (const auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(s));
   }
 
   void write_summary(const FlowState& s, double wall_seconds) const {
@@ -235,6 +331,8 @@ class CaseRun {
         {"particles",
          {{"fluid", count(ParticleKind::fluid)},
           {"boundary", count(ParticleKind::boundary)},
+          {"inlet", count(ParticleKind::inlet)},
+          {"outlet", count(ParticleKind::outlet)},
           {"dummy", count(ParticleKind::dummy)},
           {"total", particles.size()}}},
         {"neighbour_pairs", solver_.neighbour_pairs()},
@@ -264,10 +362,14 @@ class CaseRun {
           {"iterations_max", record_.poisson_iterations_max},
           {"residual_max", record_.poisson_residual_max},
           {"incompatible_source_max", record_.incompatible_max},
-          {"null_space", "closed domain: p fixed by zero mean over fluid particles; incompatible part of the source removed"}}},
+          {"pressure_level", solver_.pressure_singular()
+                                 ? "closed domain: p fixed by zero mean over fluid particles; incompatible part of the source removed"
+                                 : "set by the outlet pressure"}}},
         {"scheme",
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
+          {"outlet_pressure", to_string(config_.solver.outlet_pressure)},
+          {"mirror_points_interpolated", solver_.boundary().interpolated_mirror_points()},
           {"courant", config_.time.courant},
           {"pressure_stabilisation", config_.solver.pressure_stabilisation},
           {"h_over_dx", config_.kernel.h_over_dx},
@@ -275,6 +377,21 @@ class CaseRun {
         {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},
         {"peak_memory_mib", peak_memory_mib()},
     };
+    const double u = solver_.reference_velocity(), l = solver_.reference_length();
+    const double dynamic = 0.5 * config_.fluid.rho * u * u * l;
+    json forces = json::object();
+    for (const auto& f : record_.forces)
+      forces[f.group] = {{"Fx_pressure", f.pressure_x}, {"Fy_pressure", f.pressure_y}, {"Fx_viscous", f.viscous_x},
+                         {"Fy_viscous", f.viscous_y}, {"Fx", f.x()}, {"Fy", f.y()}, {"Cd", f.x() / dynamic},
+                         {"Cd_pressure", f.pressure_x / dynamic}, {"Cd_viscous", f.viscous_x / dynamic},
+                         {"Cl", f.y() / dynamic}};
+    summary["forces"] = forces;
+    summary["force_coefficients_scale"] = "F / (0.5 rho U_ref^2 L_ref), per unit depth";
+    if (mass_log_)
+      summary["mass_balance"] = {{"inflow", record_.mass.inflow},
+                                 {"outflow", record_.mass.outflow},
+                                 {"imbalance", record_.mass.imbalance()},
+                                 {"imbalance_max_second_half", record_.mass_imbalance_max_late}};
     write_json(out_ / "summary.json", summary);
   }
 
@@ -284,7 +401,11 @@ class CaseRun {
   long restart_step_;
   SnapshotSeries snapshots_;
   std::vector<int> kinds_;
+  SurfaceDiagnostics diagnostics_;
+  CsvLog forces_log_;
+  std::unique_ptr<CsvLog> mass_log_;
   std::vector<LineProbe> probes_;
+  std::size_t next_profile_time_ = 0;
   RunRecord record_;
   long last_snapshot_step_ = -1;
 };

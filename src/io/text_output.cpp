@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 namespace eisph {
 
@@ -37,13 +38,49 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
 
 void write_profile_csv(const fs::path& path, const LineProfile& profile) {
   const std::size_t n = profile.x.size();
-  if (profile.y.size() != n || profile.u.size() != n || profile.v.size() != n || profile.p.size() != n)
+  if (profile.y.size() != n || profile.u.size() != n || profile.v.size() != n || profile.p.size() != n ||
+      (!profile.in_fluid.empty() && profile.in_fluid.size() != n))
     throw std::invalid_argument("write_profile_csv: columns of different lengths");
-  std::string csv = "x,y,u,v,p\n";
-  for (std::size_t i = 0; i < n; ++i)
-    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", profile.x[i], profile.y[i],
-                       profile.u[i], profile.v[i], profile.p[i]);
+  if (profile.in_fluid.empty())
+    write_csv(path, {"x", "y", "u", "v", "p"}, {profile.x, profile.y, profile.u, profile.v, profile.p});
+  else
+    write_csv(path, {"x", "y", "u", "v", "p", "in_fluid"},
+              {profile.x, profile.y, profile.u, profile.v, profile.p, profile.in_fluid});
+}
+
+void write_csv(const fs::path& path, const std::vector<std::string>& names,
+               const std::vector<std::vector<double>>& columns) {
+  if (names.size() != columns.size() || columns.empty())
+    throw std::invalid_argument("write_csv: one name per column");
+  const std::size_t n = columns.front().size();
+  for (const auto& c : columns)
+    if (c.size() != n) throw std::invalid_argument("write_csv: columns of different lengths");
+  std::string csv = fmt::format("{}\n", fmt::join(names, ","));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (k > 0) csv += ',';
+      csv += fmt::format("{:.10g}", columns[k][i]);
+    }
+    csv += '\n';
+  }
   write_file_atomically(path, csv);
+}
+
+CsvLog::CsvLog(const fs::path& path, const std::string& header, bool append) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const bool keep = append && fs::exists(path) && fs::file_size(path) > 0;
+  file_ = std::fopen(path.c_str(), keep ? "a" : "w");
+  if (file_ == nullptr) throw std::runtime_error("cannot write '" + path.string() + "'");
+  if (!keep) row(header);
+}
+
+CsvLog::~CsvLog() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void CsvLog::row(const std::string& line) {
+  if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) < 0 || std::fflush(file_) != 0)
+    throw std::runtime_error("write error in a CSV log");
 }
 
 void write_json(const fs::path& path, const nlohmann::json& document) {

@@ -1,7 +1,9 @@
 // Small text outputs: CSV line profiles, JSON documents, atomic file writes.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,10 +18,31 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 // A field sampled along a line.
 struct LineProfile {
   std::vector<double> x, y, u, v, p;
+  std::vector<double> in_fluid;  // 1 in the fluid, 0 in a solid (u, v, p are nan there); may be empty
 };
 
-// CSV with the header line "x,y,u,v,p" and one row per sample, 10 significant digits.
+// CSV with the header line "x,y,u,v,p" (",in_fluid" when given) and one row
+// per sample, 10 significant digits.
 void write_profile_csv(const std::filesystem::path& path, const LineProfile& profile);
+
+// A CSV of named columns of equal length, written atomically (10 significant digits).
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& names,
+               const std::vector<std::vector<double>>& columns);
+
+// A CSV that grows during a run: the header once, then rows, each flushed to
+// disk as it is written (a crash loses nothing written). `append` keeps an
+// existing file's rows (a restarted run) instead of starting afresh.
+class CsvLog {
+ public:
+  CsvLog(const std::filesystem::path& path, const std::string& header, bool append);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+  void row(const std::string& line);  // without the newline
+
+ private:
+  std::FILE* file_ = nullptr;
+};
 
 // Pretty-printed JSON (indent 2), written atomically.
 void write_json(const std::filesystem::path& path, const nlohmann::json& document);

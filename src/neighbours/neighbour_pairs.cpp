@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace eisph {
 
@@ -17,14 +19,23 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticK
   const double cell = radius * (1 + 1e-9);
   const auto [xmin, xmax] = std::minmax_element(particles.x.begin(), particles.x.end());
   const auto [ymin, ymax] = std::minmax_element(particles.y.begin(), particles.y.end());
-  const double x0 = *xmin, y0 = *ymin;
+  const bool periodic = particles.period_x > 0;
+  const double x0 = periodic ? particles.x_origin : *xmin, y0 = *ymin;
   const auto cells_along = [&](double extent) {
     return static_cast<long>(std::floor(extent / cell)) + 1;
   };
-  const long ncx = cells_along(*xmax - x0), ncy = cells_along(*ymax - y0);
+  // Periodic x: a whole number of cells, each at least the support wide, over
+  // the period; the cell columns wrap round.
+  const long ncx = periodic ? static_cast<long>(std::floor(particles.period_x / cell)) : cells_along(*xmax - x0);
+  const long ncy = cells_along(*ymax - y0);
+  if (periodic && ncx < 3)
+    throw std::invalid_argument("neighbour search: the periodic length " + std::to_string(particles.period_x) +
+                                " m is shorter than three kernel supports (" + std::to_string(3 * radius) + " m)");
+  const double cell_x = periodic ? particles.period_x / static_cast<double>(ncx) : cell;
   const auto cell_of = [&](double px, double py) {
-    const long cx = std::min(ncx - 1, static_cast<long>((px - x0) / cell));
-    const long cy = std::min(ncy - 1, static_cast<long>((py - y0) / cell));
+    long cx = static_cast<long>(std::floor((px - x0) / cell_x));
+    cx = periodic ? ((cx % ncx) + ncx) % ncx : std::clamp(cx, 0L, ncx - 1);
+    const long cy = std::clamp(static_cast<long>((py - y0) / cell), 0L, ncy - 1);
     return std::pair{cx, cy};
   };
 
@@ -49,12 +60,14 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticK
     const double xa = particles.x[a], ya = particles.y[a];
     const auto [cx, cy] = cell_of(xa, ya);
     for (long jy = std::max(0L, cy - 1); jy <= std::min(ncy - 1, cy + 1); ++jy) {
-      for (long jx = std::max(0L, cx - 1); jx <= std::min(ncx - 1, cx + 1); ++jx) {
+      for (long kx = cx - 1; kx <= cx + 1; ++kx) {
+        const long jx = periodic ? (kx + ncx) % ncx : kx;
+        if (jx < 0 || jx >= ncx) continue;
         const auto c = static_cast<std::size_t>(jy * ncx + jx);
         for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
           const int b = in_cell[k];
           if (static_cast<std::size_t>(b) == a) continue;
-          const double rx = xa - particles.x[b], ry = ya - particles.y[b];
+          const double rx = particles.separation_x(xa, particles.x[b]), ry = ya - particles.y[b];
           const double r2 = rx * rx + ry * ry;
           if (r2 >= radius2) continue;
           const double r = std::sqrt(r2);

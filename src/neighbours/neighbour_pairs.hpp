@@ -1,5 +1,7 @@
 // One neighbour search producing, for every particle a, the list of particles
-// b != a with r_ab < 2.5 h, in CSR form, with r_ab and grad_a W_ab.
+// b != a with r_ab < 2.5 h, in CSR form, with r_ab and grad_a W_ab. With a
+// periodic x (ParticleSet::period_x > 0), x_ab is taken to the nearest image,
+// so every operator built from the pairs is periodic too.
 #pragma once
 
 #include <cstddef>

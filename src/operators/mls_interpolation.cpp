@@ -9,7 +9,7 @@
 namespace eisph {
 
 SparseMatrix build_mls_interpolation(const ParticleSet& particles, const QuarticKernel& kernel,
-                                     const std::vector<SamplePoint>& points) {
+                                     const std::vector<SamplePoint>& points, const std::vector<bool>& excluded) {
   using Basis = Eigen::Matrix<double, 6, 1>;
   const double radius = kernel.support_radius(), h = kernel.h();
   const auto basis = [h](double dx, double dy) {
@@ -24,7 +24,8 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
     weight.clear();
     Eigen::Matrix<double, 6, 6> moment = Eigen::Matrix<double, 6, 6>::Zero();
     for (std::size_t b = 0; b < particles.size(); ++b) {
-      const double dx = particles.x[b] - points[s].x, dy = particles.y[b] - points[s].y;
+      if (!excluded.empty() && excluded[b]) continue;
+      const double dx = -particles.separation_x(points[s].x, particles.x[b]), dy = particles.y[b] - points[s].y;
       const double r = std::hypot(dx, dy);
       if (r >= radius) continue;
       const double wb = particles.volume[b] * kernel.value(r);
@@ -40,7 +41,7 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
     const Basis c = lu.solve(Basis::Unit(0));  // M^{-1} P(0), M symmetric
     for (std::size_t k = 0; k < near.size(); ++k) {
       const auto b = static_cast<std::size_t>(near[k]);
-      const double psi = c.dot(basis(particles.x[b] - points[s].x, particles.y[b] - points[s].y)) * weight[k];
+      const double psi = c.dot(basis(-particles.separation_x(points[s].x, particles.x[b]), particles.y[b] - points[s].y)) * weight[k];
       triplets.emplace_back(static_cast<int>(s), near[k], psi);
     }
   }

@@ -4,15 +4,16 @@
 //   1. predictor   u* = u^n + dt [nu L u^n - D(u^n u^n) + F]  (- dt/rho G p^n)
 //   2. Poisson     A q = rho/dt D u*  (+ the stabilisation source)
 //   3. projection  u^{n+1} = u* - dt/rho G q,  p^{n+1} = q or p^n + q
-// with the walls' rules applied to u* and u^{n+1}. See step() and
-// add_stabilised_source() for the two projection schemes.
+// with the boundary conditions (walls, inlets, outlets; boundary/) applied to
+// u* and u^{n+1}, and p = P q + p_fixed. See step() and add_stabilised_source()
+// for the two projection schemes.
 #pragma once
 
 #include <chrono>
 
 #include <Eigen/Core>
 
-#include "boundary/wall_boundary.hpp"
+#include "boundary/boundary_conditions.hpp"
 #include "case/case_config.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "linalg/poisson_solver.hpp"
@@ -30,8 +31,8 @@ struct FlowState {
 };
 
 struct StepResult {
-  double steady_residual = 0;  // max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid particles
-  double max_speed = 0;        // max |u| over fluid particles
+  double steady_residual = 0;  // max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid and outlet particles
+  double max_speed = 0;        // max |u| over fluid and outlet particles
   PoissonSolveStats poisson;
 };
 
@@ -59,6 +60,8 @@ class EisphSolver {
   double setup_seconds() const { return setup_seconds_; }  // neighbours, operators, pressure solver
   double poisson_setup_seconds() const { return poisson_.setup_seconds(); }
   std::size_t pressure_unknowns() const { return boundary_.unknown_particles().size(); }
+  const BoundaryConditions& boundary() const { return boundary_; }
+  bool pressure_singular() const { return poisson_.singular(); }
   std::size_t neighbour_pairs() const { return pairs_.size(); }
 
  private:
@@ -70,14 +73,15 @@ class EisphSolver {
   NeighbourPairs pairs_;
   VectorOperator divergence_, gradient_;  // D (eq. 17), G (eq. 16)
   SparseMatrix laplacian_;                // L (eqs. 19, 20)
-  WallBoundary boundary_;
+  BoundaryConditions boundary_;
   PoissonSolver poisson_;                 // A = S L P, fixed
   void add_stabilised_source(Eigen::VectorXd& rhs);
 
-  double dt_, u_ref_, l_ref_, rho_, nu_;
+  double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt/tau)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
-  Eigen::VectorXd fluid_mask_;            // 1 on fluid particles
+  Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)
+  Eigen::VectorXd fixed_source_;          // S L p_fixed: the outlet pressures' share of A p (paper projection)
   FlowState state_;
   PhaseTimes times_;
   double setup_seconds_ = 0;

@@ -1,0 +1,206 @@
+#include "boundary/boundary_conditions.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "kernel/quartic_kernel.hpp"
+#include "operators/mls_interpolation.hpp"
+
+namespace eisph {
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// Rows phi(x_m) = sum_j M_j phi_j for the mirror points x_m = 2 x_link - x_dummy
+// of the given dummies, over the non-dummy particles: the particle on x_m
+// when there is one, else MLS interpolation (curved walls).
+class MirrorRows {
+ public:
+  MirrorRows(const ParticleSet& particles, double h) : particles_(particles), h_(h) {
+    for (std::size_t a = 0; a < particles.size(); ++a)
+      if (particles.kind[a] != ParticleKind::dummy) at_node_.emplace(node_key(particles.x[a], particles.y[a]), static_cast<int>(a));
+  }
+
+  // Adds dummy d (row `row` of the rows being built); returns the row's entries
+  // once build() has run, through entries(row).
+  void add(int row, int d) {
+    const auto ud = static_cast<std::size_t>(d), l = static_cast<std::size_t>(particles_.link[ud]);
+    double xm = particles_.x[l] + particles_.separation_x(particles_.x[l], particles_.x[ud]);
+    if (particles_.period_x > 0)
+      xm = particles_.x_origin + std::fmod(std::fmod(xm - particles_.x_origin, particles_.period_x) + particles_.period_x,
+                                           particles_.period_x);
+    const double ym = 2 * particles_.y[l] - particles_.y[ud];
+    const auto it = at_node_.find(node_key(xm, ym));
+    if (it != at_node_.end()) {
+      const auto b = static_cast<std::size_t>(it->second);
+      if (std::hypot(particles_.separation_x(particles_.x[b], xm), particles_.y[b] - ym) < 1e-6 * particles_.dx) {
+        exact_.push_back({row, it->second});
+        return;
+      }
+    }
+    interpolated_row_.push_back(row);
+    interpolated_points_.push_back({xm, ym});
+  }
+
+  // rows[row] = list of (particle, weight).
+  std::vector<std::vector<std::pair<int, double>>> build(std::size_t row_count) const {
+    std::vector<std::vector<std::pair<int, double>>> rows(row_count);
+    for (const auto& [row, b] : exact_) rows[static_cast<std::size_t>(row)].emplace_back(b, 1.0);
+    if (interpolated_points_.empty()) return rows;
+    std::vector<bool> excluded(particles_.size());
+    for (std::size_t a = 0; a < particles_.size(); ++a) excluded[a] = particles_.kind[a] == ParticleKind::dummy;
+    const SparseMatrix m = build_mls_interpolation(particles_, QuarticKernel(h_), interpolated_points_, excluded);
+    for (Eigen::Index k = 0; k < m.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(m, k); it; ++it)
+        rows[static_cast<std::size_t>(interpolated_row_[static_cast<std::size_t>(k)])].emplace_back(
+            static_cast<int>(it.col()), it.value());
+    return rows;
+  }
+
+  std::size_t interpolated() const { return interpolated_points_.size(); }
+
+ private:
+  long long node_key(double px, double py) const {
+    const auto i = std::llround((px - particles_.x_origin) / particles_.dx);
+    const auto j = std::llround(py / particles_.dx);
+    return i * 4'000'003LL + j;
+  }
+
+  const ParticleSet& particles_;
+  double h_;
+  std::unordered_multimap<long long, int> at_node_;
+  std::vector<std::pair<int, int>> exact_;
+  std::vector<int> interpolated_row_;
+  std::vector<SamplePoint> interpolated_points_;
+};
+
+}  // namespace
+
+BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVelocityRule rule, OutletPressure outlet,
+                                       double h)
+    : rule_(rule) {
+  const std::size_t n = particles.size();
+  if (h <= 0) h = 1.2 * particles.dx;
+  unknown_of_.assign(n, -1);
+  for (std::size_t a = 0; a < n; ++a) {
+    switch (particles.kind[a]) {
+      case ParticleKind::boundary:
+      case ParticleKind::inlet:
+        prescribed_.push_back(static_cast<int>(a));
+        prescribed_u_.push_back(particles.prescribed_u[a]);
+        prescribed_v_.push_back(particles.prescribed_v[a]);
+        [[fallthrough]];
+      case ParticleKind::fluid:
+        unknown_of_[a] = static_cast<int>(unknown_particle_.size());
+        unknown_particle_.push_back(static_cast<int>(a));
+        break;
+      case ParticleKind::outlet: has_outlet_ = true; break;
+      case ParticleKind::dummy: {
+        const int l = particles.link[a];
+        if (l < 0 || static_cast<std::size_t>(l) >= n || !on_boundary(particles.kind[static_cast<std::size_t>(l)]))
+          throw std::runtime_error("dummy particle " + std::to_string(a) +
+                                   " is not linked to a wall, inlet or outlet particle");
+        dummy_.push_back(static_cast<int>(a));
+        break;
+      }
+    }
+  }
+
+  // Which dummies need their mirror point: wall dummies under the mirror
+  // velocity rule (velocity), outlet dummies under extrapolation (pressure).
+  const auto link_kind = [&](int d) { return particles.kind[static_cast<std::size_t>(particles.link[static_cast<std::size_t>(d)])]; };
+  MirrorRows mirrors(particles, h);
+  for (std::size_t k = 0; k < dummy_.size(); ++k) {
+    const ParticleKind lk = link_kind(dummy_[k]);
+    if ((lk == ParticleKind::boundary && rule_ == DummyVelocityRule::mirror) ||
+        (lk == ParticleKind::outlet && outlet == OutletPressure::extrapolate))
+      mirrors.add(static_cast<int>(k), dummy_[k]);
+  }
+  interpolated_mirrors_ = mirrors.interpolated();
+  const auto mirror = mirrors.build(dummy_.size());
+
+  // Dummy velocity R (dummies x particles) and pressure P, p_fixed.
+  Triplets velocity, pressure;
+  pressure_offset_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for (std::size_t a = 0; a < n; ++a) {
+    if (unknown_of_[a] >= 0) pressure.emplace_back(static_cast<int>(a), unknown_of_[a], 1.0);
+    if (particles.kind[a] == ParticleKind::outlet) pressure_offset_[static_cast<Eigen::Index>(a)] = particles.prescribed_p[a];
+  }
+  for (std::size_t k = 0; k < dummy_.size(); ++k) {
+    const int d = dummy_[k];
+    const int l = particles.link[static_cast<std::size_t>(d)];
+    const ParticleKind lk = link_kind(d);
+    const int row = static_cast<int>(k);
+    if (lk == ParticleKind::boundary && rule_ == DummyVelocityRule::mirror) {
+      velocity.emplace_back(row, l, 2.0);
+      for (const auto& [j, w] : mirror[k]) velocity.emplace_back(row, j, -w);
+    } else {
+      velocity.emplace_back(row, l, 1.0);
+    }
+    if (lk != ParticleKind::outlet) {
+      pressure.emplace_back(d, unknown_of_[static_cast<std::size_t>(l)], 1.0);
+      continue;
+    }
+    const double p_out = particles.prescribed_p[static_cast<std::size_t>(l)];
+    if (outlet == OutletPressure::copy) {
+      pressure_offset_[d] = p_out;
+      continue;
+    }
+    double offset = 2 * p_out;
+    for (const auto& [j, w] : mirror[k]) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (unknown_of_[uj] >= 0) pressure.emplace_back(d, unknown_of_[uj], -w);
+      else offset -= w * particles.prescribed_p[uj];  // an outlet particle
+    }
+    pressure_offset_[d] = offset;
+  }
+  dummy_velocity_.resize(static_cast<Eigen::Index>(dummy_.size()), static_cast<Eigen::Index>(n));
+  dummy_velocity_.setFromTriplets(velocity.begin(), velocity.end());
+
+  const auto rows = static_cast<Eigen::Index>(n), cols = static_cast<Eigen::Index>(unknown_particle_.size());
+  prolongation_.resize(rows, cols);
+  prolongation_.setFromTriplets(pressure.begin(), pressure.end());
+  Triplets t;
+  for (std::size_t k = 0; k < unknown_particle_.size(); ++k) t.emplace_back(static_cast<int>(k), unknown_particle_[k], 1.0);
+  restriction_.resize(cols, rows);
+  restriction_.setFromTriplets(t.begin(), t.end());
+}
+
+template <bool homogeneous>
+void BoundaryConditions::apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const {
+  for (std::size_t k = 0; k < prescribed_.size(); ++k) {
+    u[prescribed_[k]] = homogeneous ? 0.0 : prescribed_u_[k];
+    v[prescribed_[k]] = homogeneous ? 0.0 : prescribed_v_[k];
+  }
+  // R refers to non-dummy particles only, so the dummies can be written in place.
+  for (Eigen::VectorXd* f : {&u, &v}) {
+    work_.noalias() = dummy_velocity_ * (*f);
+    for (std::size_t k = 0; k < dummy_.size(); ++k) (*f)[dummy_[k]] = work_[static_cast<Eigen::Index>(k)];
+  }
+}
+
+void BoundaryConditions::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<false>(u, v); }
+void BoundaryConditions::apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<true>(u, v); }
+
+PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+                                    const ParticleSet& particles) {
+  const SparseMatrix rows = boundary.unknown_rows() * laplacian;
+  PressureSystem system;
+  system.A = (rows * boundary.pressure_prolongation()).pruned();
+  system.A_s = (rows * SparseMatrix(boundary.unknown_rows().transpose())).pruned();
+  if (boundary.has_outlet()) return system;  // the outlet fixes the level: A is nonsingular
+  const auto& unknowns = boundary.unknown_particles();
+  system.mean_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    const auto a = static_cast<std::size_t>(unknowns[k]);
+    if (particles.kind[a] == ParticleKind::fluid) system.mean_weights[static_cast<Eigen::Index>(k)] = particles.volume[a];
+  }
+  system.mean_weights /= system.mean_weights.sum();
+  return system;
+}
+
+}  // namespace eisph

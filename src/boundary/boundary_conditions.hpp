@@ -1,0 +1,95 @@
+// The boundary conditions of walls, velocity inlets and pressure outlets, as
+// they act on the fields and on the pressure Poisson matrix.
+//
+// Particles on the boundary (ParticleSet kinds):
+//   boundary (wall)  holds the wall velocity;   pressure from the Poisson equation
+//   inlet            holds the inflow velocity; pressure from the Poisson equation
+//   outlet           holds the outlet pressure; velocity from the momentum equation
+// and dummies outside each, linked to one of them (l), take:
+//   velocity  wall    copy    u_d = u_l                            (paper; first order)
+//                     mirror  u_d = 2 u_l - u(x_m),  x_m = 2 x_l - x_d   (default)
+//             inlet, outlet   u_d = u_l
+//   pressure  wall, inlet     p_d = p_l                            (paper)
+//             outlet  copy         p_d = p_l                       (paper)
+//                     extrapolate  p_d = 2 p_l - p(x_m)            (default)
+// u(x_m) is the particle sitting at the mirror point when there is one (a
+// lattice next to a flat wall), else the second-order MLS interpolation over
+// the non-dummy particles around it (curved walls).
+// Periodic ends need nothing here: the neighbour pairs wrap round.
+//
+// The pressure of the Poisson equation lives on the fluid, wall and inlet
+// particles ("unknowns"); every particle's pressure is then
+//   p = P q + p_fixed
+// (P: prolongation, particles x unknowns; p_fixed: the outlet pressures and
+// what the outlet dummies take from them).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "case/case_config.hpp"
+#include "operators/sph_operators.hpp"
+#include "particles/particle_set.hpp"
+
+namespace eisph {
+
+class BoundaryConditions;
+
+// The pressure Poisson matrix on the unknowns and what its solvers need:
+//   A = S L P       the dummies' columns folded onto the particles they depend on
+//   A_s = S L S^T   the couplings among unknowns alone (symmetric for equal volumes)
+//   mean_weights    closed domains (no outlet) only: the volume-weighted fluid
+//                   indicator, summing to 1, that fixes p by zero mean; empty
+//                   when an outlet fixes the pressure level
+struct PressureSystem {
+  Eigen::SparseMatrix<double> A, A_s;
+  Eigen::VectorXd mean_weights;
+};
+PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+                                    const ParticleSet& particles);
+
+class BoundaryConditions {
+ public:
+  // h: the kernel's smoothing length for the MLS mirror interpolation (0: 1.2 dx).
+  BoundaryConditions(const ParticleSet& particles, DummyVelocityRule rule,
+                     OutletPressure outlet = OutletPressure::extrapolate, double h = 0);
+
+  // Particle index of each pressure unknown, and the unknown of each particle (-1: none).
+  const std::vector<int>& unknown_particles() const { return unknown_particle_; }
+  const std::vector<int>& unknown_of_particle() const { return unknown_of_; }
+  // P (particles x unknowns) and p_fixed: p = P q + p_fixed.
+  const SparseMatrix& pressure_prolongation() const { return prolongation_; }
+  const Eigen::VectorXd& pressure_offset() const { return pressure_offset_; }
+  // S (unknowns x particles): the rows of the unknowns.
+  const SparseMatrix& unknown_rows() const { return restriction_; }
+  // True when an outlet fixes the pressure level (the Poisson matrix is nonsingular).
+  bool has_outlet() const { return has_outlet_; }
+
+  // Walls and inlets get their prescribed velocity, then dummies their rule's value.
+  void apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+  // The same rules for a velocity correction: prescribed velocities 0.
+  void apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+
+  DummyVelocityRule rule() const { return rule_; }
+  // Dummies whose mirror point had no particle on it (MLS interpolation there).
+  std::size_t interpolated_mirror_points() const { return interpolated_mirrors_; }
+
+ private:
+  template <bool homogeneous>
+  void apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
+
+  DummyVelocityRule rule_;
+  std::vector<int> prescribed_;            // wall and inlet particles
+  std::vector<double> prescribed_u_, prescribed_v_;
+  std::vector<int> dummy_;                 // dummy particle indices
+  SparseMatrix dummy_velocity_;            // (dummies x particles): u_dummies = R u
+  std::vector<int> unknown_particle_, unknown_of_;
+  SparseMatrix prolongation_, restriction_;
+  Eigen::VectorXd pressure_offset_;
+  bool has_outlet_ = false;
+  std::size_t interpolated_mirrors_ = 0;
+  mutable Eigen::VectorXd work_;
+};
+
+}  // namespace eisph

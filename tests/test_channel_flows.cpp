@@ -1,0 +1,131 @@
+// Flows with exact solutions through the whole solver: start-up Couette flow
+// (periodic ends, a moving wall) and plane Poiseuille flow (velocity inlet,
+// pressure outlet).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "case/case_config.hpp"
+#include "operators/mls_interpolation.hpp"
+#include "solver/eisph_solver.hpp"
+#include "solver/surface_diagnostics.hpp"
+
+namespace eisph {
+namespace {
+
+ScalarFunction constant(double c) {
+  return [c](double) { return c; };
+}
+
+// The channel 0 < y < D with walls at rest, x from 0 to length.
+CaseConfig channel(double D, double length, double dx) {
+  CaseConfig c;
+  auto& g = c.geometry;
+  g.dx = dx;
+  g.x_min = 0;
+  g.x_max = length;
+  g.lower.shape.y_of_x = constant(0.0);
+  g.upper.shape.y_of_x = constant(D);
+  c.reference.length = D;
+  return c;
+}
+
+std::vector<SamplePoint> across(double x, double D, int n) {
+  std::vector<SamplePoint> pts;
+  for (int k = 0; k < n; ++k) pts.push_back({x, D * k / (n - 1)});
+  return pts;
+}
+
+// u(y, t) of start-up Couette flow (cases.md, section 2).
+double couette_exact(double y, double t, double U0, double d, double nu) {
+  double u = U0 * y / d;
+  for (int n = 1; n <= 400; ++n) {
+    const double npi = n * std::numbers::pi;
+    u += 2 * U0 / npi * (n % 2 == 0 ? 1.0 : -1.0) * std::sin(npi * y / d) * std::exp(-nu * npi * npi * t / (d * d));
+  }
+  return u;
+}
+
+TEST(ChannelFlowCouette, StartUpMatchesTheExactSeriesAtFourTimes) {
+  // The case of cases.md at half its resolution across the gap (15 particles)
+  // and a period of 0.1 m instead of 0.6 (the flow does not depend on x).
+  const double d = 0.1, U0 = 0.001, nu = 1e-3;
+  CaseConfig c = channel(d, 0.1, d / 15);
+  c.geometry.upper.u = U0;
+  c.geometry.left.kind = c.geometry.right.kind = EndKind::periodic;
+  c.reference.velocity = U0;
+  c.fluid.nu = nu;
+  EisphSolver solver(c);
+  const auto pts = across(0.05, d, 31);
+  const SparseMatrix sample = build_mls_interpolation(solver.particles(), solver.kernel(), pts);
+  for (const double t : {0.1, 0.5, 1.0, 3.0}) {
+    while (solver.state().time < t - 0.5 * solver.dt()) solver.step();
+    const Eigen::VectorXd u = sample * solver.state().u;
+    double worst = 0;
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      worst = std::max(worst, std::abs(u[static_cast<Eigen::Index>(k)] - couette_exact(pts[k].y, solver.state().time, U0, d, nu)));
+    // Bound: 1 % of U0 (measured 0.00xx at t = 0.1, ...; see the closing note of issue 3).
+    EXPECT_LT(worst / U0, 0.01) << "t = " << t;
+    const Eigen::VectorXd v = sample * solver.state().v;
+    EXPECT_LT(v.cwiseAbs().maxCoeff() / U0, 1e-6) << "t = " << t;  // no cross flow
+  }
+}
+
+TEST(ChannelFlowPoiseuille, InletAndOutletGiveTheParabolaAndThePressureDrop) {
+  // D = 0.1, L = 3 D, U = 0.01, nu = 1e-3 (Re = 1), dx = D/20: the developed
+  // profile at the inlet, p = 0 at the outlet. Exact: the same parabola
+  // everywhere and p = 12 nu U (L - x) / D^2 (rho = 1).
+  const double D = 0.1, L = 0.3, U = 0.01, nu = 1e-3;
+  CaseConfig c = channel(D, L, D / 20);
+  c.geometry.left.kind = EndKind::inlet;
+  c.geometry.left.inlet_u = [=](double y) { return 6 * U * y * (D - y) / (D * D); };
+  c.geometry.left.inlet_v = constant(0.0);
+  c.geometry.right.kind = EndKind::outlet;
+  c.reference.velocity = U;
+  c.fluid.nu = nu;
+  EisphSolver solver(c);
+  ASSERT_FALSE(solver.pressure_singular());
+  StepResult r;
+  do r = solver.step();
+  while (r.steady_residual > 1e-6 && solver.state().time < 60.0);
+  ASSERT_LT(r.steady_residual, 1e-6) << "not steady by t = " << solver.state().time;
+
+  const auto mid = across(L / 2, D, 21);
+  const SparseMatrix sample = build_mls_interpolation(solver.particles(), solver.kernel(), mid);
+  const Eigen::VectorXd u = sample * solver.state().u;
+  double worst = 0;
+  for (std::size_t k = 0; k < mid.size(); ++k)
+    worst = std::max(worst, std::abs(u[static_cast<Eigen::Index>(k)] - 6 * U * mid[k].y * (D - mid[k].y) / (D * D)));
+  EXPECT_LT(worst / (1.5 * U), 0.01);  // within 1 % of u_max
+
+  const double drop = 12 * nu * U * L / (D * D);  // p(inlet) - p(outlet)
+  const std::vector<SamplePoint> axis = {{0.25 * L, D / 2}, {0.75 * L, D / 2}};
+  const Eigen::VectorXd p = build_mls_interpolation(solver.particles(), solver.kernel(), axis) * solver.state().p;
+  EXPECT_NEAR((p[0] - p[1]) / (0.5 * L), drop / L, 0.02 * drop / L);  // the gradient, within 2 %
+  double inlet_p = 0;
+  int inlets = 0;
+  for (std::size_t a = 0; a < solver.particles().size(); ++a)
+    if (solver.particles().kind[a] == ParticleKind::inlet) {
+      inlet_p += solver.state().p[static_cast<Eigen::Index>(a)];
+      ++inlets;
+    }
+  EXPECT_NEAR(inlet_p / inlets, drop, 0.03 * drop);  // the whole drop, inlet to outlet, within 3 %
+
+  const SurfaceDiagnostics diagnostics(solver.particles(), solver.kernel(), c.fluid.rho, nu);
+  const MassBalance m = diagnostics.mass_balance(solver.state());
+  EXPECT_NEAR(m.inflow, U * D, 1e-3 * U * D);  // the trapezoid rule on the parabola: -dx^2/(6 D^2) relative
+  EXPECT_LT(std::abs(m.imbalance()), 5e-3);     // inflow = outflow at steady state
+  // The walls' drag balances the pressure drop: 2 tau_w L = drop D, tau_w = 6 mu U / D.
+  double wall_drag = 0;
+  for (const auto& f : diagnostics.forces(solver.state()))
+    if (f.group == "lower" || f.group == "upper") wall_drag += f.viscous_x;
+  EXPECT_NEAR(wall_drag, 12 * nu * U * L / D, 0.03 * 12 * nu * U * L / D);
+}
+
+}  // namespace
+}  // namespace eisph
