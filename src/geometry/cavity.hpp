@@ -10,6 +10,7 @@
 // corners_move_with_lid.
 #pragma once
 
+#include "case/geometry_spec.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
@@ -21,6 +22,11 @@ struct CavityGeometry {
   int dummy_layers = 4;
   bool corners_move_with_lid = false;
 };
+
+// The cavity as a channel (geometry/channel.hpp): lower wall y = 0 and wall
+// ends at rest, upper wall y = L moving with the lid; the corners belong to
+// the side walls unless corners_move_with_lid.
+ChannelGeometry cavity_channel(const CavityGeometry& geometry);
 
 ParticleSet make_cavity(const CavityGeometry& geometry);
 
