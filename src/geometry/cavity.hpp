@@ -1,4 +1,5 @@
-// The shear-driven cavity (cases.md, section 1): particles on the lattice
+// The shear-driven cavity (cases.md, section 1), made by make_channel
+// (geometry/channel.hpp): particles on the lattice
 // nodes (i dx, j dx) of the square [0, L]^2, dx = L/N.
 //   0 < i, j < N          fluid      ((N-1)^2 of them)
 //   i or j in {0, N}      boundary   (on a wall; the lid is j = N)
