@@ -341,7 +341,7 @@ struct Candidate {
 class NearGrid {
  public:
   NearGrid(const ParticleSet& particles, double x_origin, double dx, double period)
-      : p_(particles), x0_(x_origin), dx_(dx), period_(period),
+      : p_(particles), x0_(x_origin), dx_(dx),
         columns_(period > 0 ? std::max(1L, std::lround(period / dx)) : 0) {}
   void insert(std::size_t a) { cells_[key(cell_x(p_.x[a]), cell_y(p_.y[a]))].push_back(a); }
   bool any_within(Point q, double r) const {
@@ -364,7 +364,7 @@ class NearGrid {
     return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
   }
   const ParticleSet& p_;
-  double x0_, dx_, period_;
+  double x0_, dx_;
   long columns_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
 };
@@ -528,7 +528,6 @@ ParticleSet make_channel(const ChannelGeometry& g) {
         const Point sum = add(na, nb);
         if (norm(sum) < 1e-6) fail("boundary pieces meet in a cusp at (" + num(b.pts[0][0]) + ", " + num(b.pts[0][1]) + ")");
         const Owner& oa = owners[static_cast<std::size_t>(a.owner)];
-        const Owner& ob = owners[static_cast<std::size_t>(b.owner)];
         int owner = b.owner;
         if (a.owner != b.owner) {
           const bool a_end = oa.end != nullptr;
@@ -536,7 +535,6 @@ ParticleSet make_channel(const ChannelGeometry& g) {
           const ChannelEnd* e = owners[static_cast<std::size_t>(end)].end;
           owner = e != nullptr && e->kind == EndKind::wall && g.ends_own_corners ? end : wall;
         }
-        (void)ob;
         Node nd;
         nd.x = b.pts[0];
         nd.n = scale(1.0 / norm(sum), sum);
