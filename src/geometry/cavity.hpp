@@ -1,4 +1,5 @@
-// The shear-driven cavity (cases.md, section 1): particles on the lattice
+// The shear-driven cavity (cases.md, section 1), made by make_channel
+// (geometry/channel.hpp): particles on the lattice
 // nodes (i dx, j dx) of the square [0, L]^2, dx = L/N.
 //   0 < i, j < N          fluid      ((N-1)^2 of them)
 //   i or j in {0, N}      boundary   (on a wall; the lid is j = N)
@@ -10,6 +11,7 @@
 // corners_move_with_lid.
 #pragma once
 
+#include "case/geometry_spec.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
@@ -21,6 +23,11 @@ struct CavityGeometry {
   int dummy_layers = 4;
   bool corners_move_with_lid = false;
 };
+
+// The cavity as a channel (geometry/channel.hpp): lower wall y = 0 and wall
+// ends at rest, upper wall y = L moving with the lid; the corners belong to
+// the side walls unless corners_move_with_lid.
+ChannelGeometry cavity_channel(const CavityGeometry& geometry);
 
 ParticleSet make_cavity(const CavityGeometry& geometry);
 
