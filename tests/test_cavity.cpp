@@ -14,11 +14,21 @@
 #include <vector>
 
 #include "operators/mls_interpolation.hpp"
+#include "geometry/cavity.hpp"
 #include "solver/eisph_solver.hpp"
 
 namespace {
 
 using namespace eisph;
+
+// A cavity case as read_case would make it from [cavity] with n particles per side.
+CaseConfig cavity_case(int n) {
+  CaseConfig c;
+  c.cavity.n = n;
+  c.geometry = cavity_channel({c.cavity.length, n, c.cavity.lid_velocity, c.cavity.dummy_layers, false});
+  c.reference = {std::abs(c.cavity.lid_velocity), c.cavity.length};
+  return c;
+}
 
 struct Table {
   std::vector<double> station, value;
@@ -76,8 +86,7 @@ struct CavityResult {
 };
 
 CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double courant = 0.2) {
-  CaseConfig c;
-  c.cavity.n = 30;
+  CaseConfig c = cavity_case(30);
   c.fluid.nu = 0.01;  // Re = 100
   c.time.courant = courant;
   c.solver.dummy_velocity = rule;
@@ -150,8 +159,7 @@ TEST(CavityRe100, PaperSchemeDependsOnTimeStepAndWallRule) {
 // field stays finite, the walls hold their velocity, p has zero fluid mean.
 TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
   for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
-    CaseConfig c;
-    c.cavity.n = 12;
+    CaseConfig c = cavity_case(12);
     c.solver.projection = scheme;
     EisphSolver solver(c);
     for (int k = 0; k < 50; ++k) solver.step();
@@ -191,8 +199,7 @@ TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
   for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
     std::vector<Eigen::VectorXd> u;
     for (const auto solver_kind : {PressureSolver::direct, PressureSolver::bicgstab, PressureSolver::cg}) {
-      CaseConfig c;
-      c.cavity.n = 16;
+      CaseConfig c = cavity_case(16);
       c.solver.projection = scheme;
       c.solver.pressure_solver = solver_kind;
       EisphSolver solver(c);

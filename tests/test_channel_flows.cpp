@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -69,7 +70,8 @@ TEST(ChannelFlowCouette, StartUpMatchesTheExactSeriesAtFourTimes) {
     double worst = 0;
     for (std::size_t k = 0; k < pts.size(); ++k)
       worst = std::max(worst, std::abs(u[static_cast<Eigen::Index>(k)] - couette_exact(pts[k].y, solver.state().time, U0, d, nu)));
-    // Bound: 1 % of U0 (measured 0.00xx at t = 0.1, ...; see the closing note of issue 3).
+    std::printf("Couette t = %.1f: max |u - u_exact| / U0 = %.2e\n", t, worst / U0);
+    // Bound: 1 % of U0 (measured: see the printout and the closing note of issue 3).
     EXPECT_LT(worst / U0, 0.01) << "t = " << t;
     const Eigen::VectorXd v = sample * solver.state().v;
     EXPECT_LT(v.cwiseAbs().maxCoeff() / U0, 1e-6) << "t = " << t;  // no cross flow
@@ -101,11 +103,13 @@ TEST(ChannelFlowPoiseuille, InletAndOutletGiveTheParabolaAndThePressureDrop) {
   double worst = 0;
   for (std::size_t k = 0; k < mid.size(); ++k)
     worst = std::max(worst, std::abs(u[static_cast<Eigen::Index>(k)] - 6 * U * mid[k].y * (D - mid[k].y) / (D * D)));
+  std::printf("Poiseuille: steady at t = %.2f s; max |u - exact| / u_max = %.2e\n", solver.state().time, worst / (1.5 * U));
   EXPECT_LT(worst / (1.5 * U), 0.01);  // within 1 % of u_max
 
   const double drop = 12 * nu * U * L / (D * D);  // p(inlet) - p(outlet)
   const std::vector<SamplePoint> axis = {{0.25 * L, D / 2}, {0.75 * L, D / 2}};
   const Eigen::VectorXd p = build_mls_interpolation(solver.particles(), solver.kernel(), axis) * solver.state().p;
+  std::printf("Poiseuille: dp/dx %.4e (exact %.4e)\n", -(p[0] - p[1]) / (0.5 * L), -drop / L);
   EXPECT_NEAR((p[0] - p[1]) / (0.5 * L), drop / L, 0.02 * drop / L);  // the gradient, within 2 %
   double inlet_p = 0;
   int inlets = 0;
@@ -114,16 +118,19 @@ TEST(ChannelFlowPoiseuille, InletAndOutletGiveTheParabolaAndThePressureDrop) {
       inlet_p += solver.state().p[static_cast<Eigen::Index>(a)];
       ++inlets;
     }
+  std::printf("Poiseuille: inlet pressure %.4e (exact drop %.4e)\n", inlet_p / inlets, drop);
   EXPECT_NEAR(inlet_p / inlets, drop, 0.03 * drop);  // the whole drop, inlet to outlet, within 3 %
 
   const SurfaceDiagnostics diagnostics(solver.particles(), solver.kernel(), c.fluid.rho, nu);
   const MassBalance m = diagnostics.mass_balance(solver.state());
-  EXPECT_NEAR(m.inflow, U * D, 1e-3 * U * D);  // the trapezoid rule on the parabola: -dx^2/(6 D^2) relative
+  // The inlet particles' trapezoid rule on the parabola is exact up to -(dx/D)^2 relative.
+  EXPECT_NEAR(m.inflow, U * D * (1 - 1.0 / 400), 1e-9 * U * D);
   EXPECT_LT(std::abs(m.imbalance()), 5e-3);     // inflow = outflow at steady state
   // The walls' drag balances the pressure drop: 2 tau_w L = drop D, tau_w = 6 mu U / D.
   double wall_drag = 0;
   for (const auto& f : diagnostics.forces(solver.state()))
     if (f.group == "lower" || f.group == "upper") wall_drag += f.viscous_x;
+  std::printf("Poiseuille: mass imbalance %.2e; wall drag %.4e (exact %.4e)\n", m.imbalance(), wall_drag, 12 * nu * U * L / D);
   EXPECT_NEAR(wall_drag, 12 * nu * U * L / D, 0.03 * 12 * nu * U * L / D);
 }
 

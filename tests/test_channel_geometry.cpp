@@ -346,7 +346,7 @@ TEST(ChannelCylinder, BodySurfaceAndDummyRings) {
   const double dx = g.dx, r = 0.05, cx = 0.15, cy = 0.25;
   ParticleSet p = make_channel(g);
   print_counts(p, "cylinder dx = 0.01");
-  // cylinder dx = 0.01: 6452 particles: fluid 4754, boundary 233, inlet 49, outlet 49, dummy 1367
+  // cylinder dx = 0.01: 6510 particles: fluid 4754, boundary 233, inlet 49, outlet 49, dummy 1425
   // (boundary: lower 101, upper 101, cylinder 31)
   EXPECT_EQ(p.count(ParticleKind::boundary), 233u);
   EXPECT_EQ(p.count(ParticleKind::inlet), 49u);
@@ -388,12 +388,16 @@ TEST(ChannelCylinder, BodySurfaceAndDummyRings) {
   }
   EXPECT_NEAR(ds, 2 * pi * r, 1e-12);
   EXPECT_EQ(front, 1u);
-  // 31 at r - dx, r - 2 dx; the rings at 0.02 and 0.01 are thinned by the
-  // 0.5 dx duplicate rule (31 points on them are 0.41 dx, 0.20 dx apart).
-  std::printf("cylinder dummies per layer: %zu %zu %zu %zu, volume %.6g (annulus r - 4 dx .. r: %.6g)\n", per_layer[1],
-              per_layer[2], per_layer[3], per_layer[4], dummy_volume, pi * (r * r - (r - 4.5 * dx) * (r - 4.5 * dx)));
-  EXPECT_EQ(per_layer[1], 31u);
-  EXPECT_EQ(per_layer[2], 31u);
+  // Four full rings of 31 (a body's own rings are not thinned by the duplicate
+  // rule, though on the inner ones the points are 0.41 dx and 0.20 dx apart),
+  // whose volumes dx * (chord to the neighbours) fill the annulus from r - 4.5 dx
+  // to r - 0.5 dx: 2 pi dx sum_k (r - k dx) exactly with arcs; the chords are
+  // shorter by sin(pi/31)/(pi/31) = 0.9983.
+  const double annulus = pi * ((r - 0.5 * dx) * (r - 0.5 * dx) - (r - 4.5 * dx) * (r - 4.5 * dx));
+  std::printf("cylinder dummies per layer: %zu %zu %zu %zu, volume %.6g (annulus: %.6g)\n", per_layer[1],
+              per_layer[2], per_layer[3], per_layer[4], dummy_volume, annulus);
+  for (int k = 1; k <= 4; ++k) EXPECT_EQ(per_layer[static_cast<std::size_t>(k)], 31u) << "layer " << k;
+  EXPECT_NEAR(dummy_volume / annulus, 1.0, 3e-3);
 }
 
 // ---------------------------------------------------------------------------

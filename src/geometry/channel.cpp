@@ -344,14 +344,15 @@ class NearGrid {
       : p_(particles), x0_(x_origin), dx_(dx),
         columns_(period > 0 ? std::max(1L, std::lround(period / dx)) : 0) {}
   void insert(std::size_t a) { cells_[key(cell_x(p_.x[a]), cell_y(p_.y[a]))].push_back(a); }
-  bool any_within(Point q, double r) const {
+  template <class Skip>
+  bool any_within(Point q, double r, const Skip& skip) const {
     const long cx = cell_x(q[0]), cy = cell_y(q[1]);
     for (long ix = cx - 1; ix <= cx + 1; ++ix)
       for (long iy = cy - 1; iy <= cy + 1; ++iy) {
         const auto it = cells_.find(key(ix, iy));
         if (it == cells_.end()) continue;
         for (const std::size_t a : it->second)
-          if (std::hypot(p_.separation_x(q[0], p_.x[a]), q[1] - p_.y[a]) < r) return true;
+          if (!skip(a) && std::hypot(p_.separation_x(q[0], p_.x[a]), q[1] - p_.y[a]) < r) return true;
       }
     return false;
   }
@@ -633,7 +634,14 @@ ParticleSet make_channel(const ChannelGeometry& g) {
            ") falls inside the fluid (a body or wall too close to another, or a wall too curved for " +
            std::to_string(layers) + " dummy layers)");
     }
-    if (grid.any_within(q, 0.5 * dx * (1 - 1e-9))) continue;
+    // A body's own rings are not thinned: inside a circle they close in on
+    // each other by design (spacing (r - depth)/r ds), and their volumes say so.
+    const int group = particles.group[fluid_count + static_cast<std::size_t>(c.node)];
+    const bool body = owners[static_cast<std::size_t>(nd.owner)].body != nullptr;
+    const auto own_ring = [&](std::size_t a) {
+      return body && particles.kind[a] == ParticleKind::dummy && particles.group[a] == group;
+    };
+    if (grid.any_within(q, 0.5 * dx * (1 - 1e-9), own_ring)) continue;
     const auto d = static_cast<std::size_t>(particles.add(q[0], q[1], c.volume, ParticleKind::dummy));
     particles.link[d] = static_cast<int>(fluid_count) + c.node;
     particles.group[d] = particles.group[fluid_count + static_cast<std::size_t>(c.node)];

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "geometry/cavity.hpp"
+#include "geometry/channel.hpp"
 #include "solver/time_step.hpp"
 
 namespace eisph {
@@ -17,10 +17,7 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-ParticleSet make_particles(const CaseConfig& c) {
-  return make_cavity({c.cavity.length, c.cavity.n, c.cavity.lid_velocity, c.cavity.dummy_layers,
-                      c.cavity.lid_corners == LidCorners::lid});
-}
+ParticleSet make_particles(const CaseConfig& c) { return make_channel(c.geometry); }
 
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
                                   const ParticleSet& particles, const CaseConfig::Solver& settings) {
