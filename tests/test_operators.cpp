@@ -324,3 +324,26 @@ TEST(MlsInterpolation, ThrowsWithoutParticlesAround) {
 
 }  // namespace
 }  // namespace eisph
+
+namespace eisph {
+namespace {
+
+TEST(OperatorGradientForms, DifferenceFormIsZeroForAConstantOnAnyDistribution) {
+  // A jittered lattice (no symmetric support): the symmetric form of eq. 16
+  // turns p = 1 into 2 sum_b V_b grad W_ab != 0; the difference form gives 0.
+  ParticleSet p;
+  p.dx = 0.1;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) p.add((i + jitter(rng)) * p.dx, (j + jitter(rng)) * p.dx, p.dx * p.dx, ParticleKind::fluid);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, QuarticKernel(1.2 * p.dx));
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(p.size()));
+  const VectorOperator difference = build_difference_gradient(p, pairs), symmetric = build_symmetric_gradient(p, pairs);
+  EXPECT_LT((difference.x * one).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((difference.y * one).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((symmetric.x * one).cwiseAbs().maxCoeff(), 0.1);  // O(1/dx) where the support is lopsided
+}
+
+}  // namespace
+}  // namespace eisph

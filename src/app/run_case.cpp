@@ -369,6 +369,7 @@ class CaseRun {
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
           {"outlet_pressure", to_string(config_.solver.outlet_pressure)},
+          {"pressure_gradient", to_string(config_.solver.pressure_gradient)},
           {"mirror_points_interpolated", solver_.boundary().interpolated_mirror_points()},
           {"courant", config_.time.courant},
           {"pressure_stabilisation", config_.solver.pressure_stabilisation},

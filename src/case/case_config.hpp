@@ -49,10 +49,22 @@ enum class OutletPressure {
                 // gradient next to the outlet
 };
 
+// The discrete pressure gradient G of the projection and the predictor.
+enum class PressureGradient {
+  difference,  // (grad p)_a = sum_b V_b (p_b - p_a) grad_a W_ab: zero for a constant p
+               // on any distribution (default)
+  symmetric,   // (grad p)_a = sum_b V_b (p_a + p_b) grad_a W_ab (the paper's eq. 16):
+               // 2 p_a sum_b V_b grad_a W_ab for a constant p, which vanishes only where
+               // the support is full and symmetric (a lattice with its dummies)
+};
+
 // The case-file words of the choices above (the reader accepts exactly these).
 constexpr const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
+}
+constexpr const char* to_string(PressureGradient g) {
+  return g == PressureGradient::symmetric ? "symmetric" : "difference";
 }
 constexpr const char* to_string(OutletPressure o) { return o == OutletPressure::copy ? "copy" : "extrapolate"; }
 constexpr const char* to_string(PressureSolver s) {
@@ -125,6 +137,7 @@ struct CaseConfig {
     DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
     PressureSolver pressure_solver = PressureSolver::direct;
     OutletPressure outlet_pressure = OutletPressure::extrapolate;
+    PressureGradient pressure_gradient = PressureGradient::difference;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = 0.02;
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)

@@ -64,6 +64,10 @@ VectorOperator build_symmetric_gradient(const ParticleSet& particles, const Neig
   };
 }
 
+VectorOperator build_difference_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
+  return build_divergence(particles, pairs);
+}
+
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta) {
   const auto& V = particles.volume;
   const double eta2 = eta * eta;

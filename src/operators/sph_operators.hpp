@@ -27,6 +27,16 @@ VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPai
 //              = sum_b V_b (p_a + p_b) grad_a W_ab
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs);
 
+// Difference pressure gradient:
+//   (grad p)_a = sum_b V_b (p_b - p_a) grad_a W_ab
+// exact for a constant p on any distribution, equal to the symmetric form
+// wherever sum_b V_b grad_a W_ab = 0 (a full, symmetric support: the interior
+// of a lattice and its walls with their dummies). Near curved walls and bodies
+// the symmetric form turns a constant p into a force, which feeds back through
+// an incremental projection (the cylinder blew up in two steps with it). The
+// matrices are those of the divergence.
+VectorOperator build_difference_gradient(const ParticleSet& particles, const NeighbourPairs& pairs);
+
 // The Laplacian of Morris et al. (1997, eq. 19) and Cummins & Rudman (1999,
 // eq. 20), which coincide for constant density and viscosity:
 //   (lap phi)_a = sum_b 2 V_b (phi_a - phi_b) x_ab . grad_a W_ab / (r_ab^2 + eta^2)

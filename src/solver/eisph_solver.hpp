@@ -71,7 +71,7 @@ class EisphSolver {
   ParticleSet particles_;
   QuarticKernel kernel_;
   NeighbourPairs pairs_;
-  VectorOperator divergence_, gradient_;  // D (eq. 17), G (eq. 16)
+  VectorOperator divergence_, gradient_;  // D (eq. 17), G (difference form, or the paper's eq. 16)
   SparseMatrix laplacian_;                // L (eqs. 19, 20)
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                 // A = S L P, fixed
