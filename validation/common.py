@@ -1,16 +1,20 @@
 """Shared parts of the validation scripts.
 
 Finding the repository and the shared reference data, running ``eisph``,
-reading its run summary and line profiles, the relative l2 error norm of
-cases.md, and printing / writing result tables.  Each validation script
-(cavity.py, later couette.py, duct.py, cylinder.py) builds on these.
+reading its run summary, line profiles (with the in_fluid column), forces.csv
+and VTK snapshots, the relative l2 error norm of cases.md, sign changes along
+a line, contour plots of particle fields, and printing / writing result
+tables.  Each validation script (cavity.py, couette.py, duct.py, cylinder.py,
+step.py) builds on these.
 """
 
 import csv
 import json
 import os
+import re
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -48,19 +52,232 @@ def read_summary(run_dir):
         return json.load(f)
 
 
-def read_profile(run_dir, name, along):
-    """A line profile DIR/profiles/<name>.csv (header x,y,u,v,p).
+def read_profile(run_dir, name, along, fluid_only=False):
+    """A line profile DIR/profiles/<name>.csv (header x,y,u,v,p[,in_fluid]).
 
     Returns {column: array} sorted by the coordinate `along` ("x" or "y"),
-    so it can be passed to numpy.interp.
+    so it can be passed to numpy.interp.  The column "in_fluid" is always
+    present: read from the file, or 1 where u, v, p are finite when the file
+    has none (a profile of a case without solids).  With fluid_only, the
+    points in a solid (in_fluid = 0) are dropped; mind that numpy.interp then
+    bridges a solid the line crosses (see interp_fluid).
     """
     path = Path(run_dir) / "profiles" / f"{name}.csv"
     prof = read_csv(path)
     missing = {"x", "y", "u", "v", "p"} - prof.keys()
     if missing:
         raise ValueError(f"{path}: missing columns {sorted(missing)}")
+    if "in_fluid" not in prof:
+        prof["in_fluid"] = np.isfinite(prof["u"]).astype(float)
     order = np.argsort(prof[along], kind="stable")
-    return {k: v[order] for k, v in prof.items()}
+    prof = {k: v[order] for k, v in prof.items()}
+    if fluid_only:
+        keep = prof["in_fluid"] > 0.5
+        prof = {k: v[keep] for k, v in prof.items()}
+    return prof
+
+
+def interp_fluid(coord, values, in_fluid, at):
+    """Linear interpolation of a profile that may cross a solid.
+
+    coord (sorted), values and in_fluid are the profile's; returns (values at
+    `at`, valid) where valid is False for the points of `at` outside the
+    profile's range or between two samples of which one is in a solid (so no
+    value is made up across a solid's surface).
+    """
+    coord, values, at = np.asarray(coord, float), np.asarray(values, float), np.asarray(at, float)
+    ok = (np.asarray(in_fluid) > 0.5) & np.isfinite(values)
+    j = np.clip(np.searchsorted(coord, at, side="right"), 1, len(coord) - 1)
+    lo, hi = j - 1, j
+    exact_lo = np.isclose(at, coord[lo], rtol=0, atol=1e-12)
+    exact_hi = np.isclose(at, coord[hi], rtol=0, atol=1e-12)
+    inside = (at >= coord[0] - 1e-12) & (at <= coord[-1] + 1e-12)
+    valid = inside & ((ok[lo] & ok[hi]) | (exact_lo & ok[lo]) | (exact_hi & ok[hi]))
+    w = np.where(coord[hi] > coord[lo], (at - coord[lo]) / np.where(coord[hi] > coord[lo], coord[hi] - coord[lo], 1), 0)
+    w = np.clip(w, 0, 1)
+    vlo = np.where(ok[lo], values[lo], values[hi])
+    vhi = np.where(ok[hi], values[hi], values[lo])
+    out = np.where(valid, (1 - w) * vlo + w * vhi, np.nan)
+    return out, valid
+
+
+def sign_changes(coord, values):
+    """Where a sampled function changes sign, by linear interpolation.
+
+    Returns a list of (position, direction): direction +1 for negative to
+    positive (e.g. reattachment of u near a wall), -1 for positive to
+    negative (separation).  Non-finite samples are skipped; exact zeros are
+    attributed to the next sample of the other sign.
+    """
+    coord, values = np.asarray(coord, float), np.asarray(values, float)
+    ok = np.isfinite(values) & np.isfinite(coord)
+    c, f = coord[ok], values[ok]
+    out = []
+    last = None  # index of the last sample with a non-zero sign
+    for i in range(len(f)):
+        if f[i] == 0:
+            continue
+        if last is not None and np.sign(f[i]) != np.sign(f[last]):
+            x = c[last] + (c[i] - c[last]) * f[last] / (f[last] - f[i])
+            out.append((float(x), 1 if f[i] > 0 else -1))
+        last = i
+    return out
+
+
+def read_forces(run_dir, group=None):
+    """DIR/forces.csv as {column: array} (group names in column "group").
+
+    With `group`, only that group's rows (in time order).
+    """
+    path = Path(run_dir) / "forces.csv"
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r]
+    header = [h.strip() for h in rows[0]]
+    body = rows[1:]
+    gi = header.index("group")
+    if group is not None:
+        body = [r for r in body if r[gi].strip() == group]
+    out = {}
+    for i, name in enumerate(header):
+        col = [r[i].strip() for r in body]
+        out[name] = np.array(col) if i == gi else np.array(col, dtype=float)
+    return out
+
+
+# --- VTK snapshots -----------------------------------------------------------
+
+PARTICLE_KINDS = {"fluid": 0, "boundary": 1, "dummy": 2, "inlet": 3, "outlet": 4}
+"""The particle kinds of ParticleKind (particles/particle_set.hpp), as written to the snapshots."""
+
+_VTK_TYPES = {"Float64": "f8", "Float32": "f4", "Int64": "i8", "Int32": "i4", "Int16": "i2", "Int8": "i1",
+              "UInt64": "u8", "UInt32": "u4", "UInt16": "u2", "UInt8": "u1"}
+
+
+def read_vtu(path):
+    """Point data of an eisph snapshot (VTK XML UnstructuredGrid, appended raw).
+
+    The format of io/snapshot.cpp: a header of UInt32 or UInt64 block sizes
+    (attribute header_type), each appended block its byte count then the raw
+    values.  Returns {"x", "y", "u", "v", "p", "volume", "kind", ...}: the
+    Points as x, y; a 3-component "velocity" as u, v; "pressure" as p; other
+    point arrays under their own names.  No compressed data (eisph writes none).
+    """
+    data = Path(path).read_bytes()
+    marker = data.find(b"<AppendedData")
+    if marker < 0:
+        raise ValueError(f"{path}: no <AppendedData> (only eisph's appended raw format is read)")
+    start = data.find(b"_", data.find(b">", marker)) + 1
+    header = data[:marker].decode("ascii", "replace")
+    root = re.search(r"<VTKFile([^>]*)>", header).group(1)
+    attr = lambda text, name, default=None: (m.group(1) if (m := re.search(rf'\b{name}="([^"]*)"', text)) else default)
+    if "compressor" in root:
+        raise ValueError(f"{path}: compressed VTK data is not supported")
+    endian = "<" if attr(root, "byte_order", "LittleEndian") == "LittleEndian" else ">"
+    size_t = np.dtype(endian + _VTK_TYPES[attr(root, "header_type", "UInt32")])
+    out = {}
+    for m in re.finditer(r"<DataArray([^>]*)/?>", header):
+        a = m.group(1)
+        name, typ = attr(a, "Name"), attr(a, "type")
+        ncomp, offset = int(attr(a, "NumberOfComponents", "1")), attr(a, "offset")
+        if offset is None or attr(a, "format") != "appended":
+            continue
+        pos = start + int(offset)
+        nbytes = int(np.frombuffer(data, size_t, 1, pos)[0])
+        dtype = np.dtype(endian + _VTK_TYPES[typ])
+        values = np.frombuffer(data, dtype, nbytes // dtype.itemsize, pos + size_t.itemsize).copy()
+        if ncomp > 1:
+            values = values.reshape(-1, ncomp)
+        out[name] = values
+    if "Points" not in out:
+        raise ValueError(f"{path}: no Points")
+    res = {"x": out["Points"][:, 0], "y": out["Points"][:, 1]}
+    for name, values in out.items():
+        if name in ("Points", "connectivity", "offsets", "types"):
+            continue
+        if name == "velocity":
+            res["u"], res["v"] = values[:, 0], values[:, 1]
+        elif name == "pressure":
+            res["p"] = values
+        else:
+            res[name] = values
+    return res
+
+
+def last_snapshot(run_dir):
+    """(time, path) of the last data set listed in the run's fields/*.pvd (the newest .pvd)."""
+    pvds = sorted((Path(run_dir) / "fields").glob("*.pvd"), key=lambda p: p.stat().st_mtime)
+    if not pvds:
+        raise FileNotFoundError(f"{run_dir}/fields: no .pvd file")
+    sets = ET.parse(pvds[-1]).getroot().findall(".//DataSet")
+    if not sets:
+        raise ValueError(f"{pvds[-1]}: no DataSet")
+    last = max(sets, key=lambda e: float(e.get("timestep", "0")))
+    return float(last.get("timestep", "nan")), pvds[-1].parent / last.get("file")
+
+
+def read_last_snapshot(run_dir):
+    """The last snapshot of a run as read_vtu's dict, with "time" and "file" added."""
+    time, path = last_snapshot(run_dir)
+    snap = read_vtu(path)
+    snap["time"], snap["file"] = time, path
+    return snap
+
+
+def snapshot_spacing(snap):
+    """The particle spacing of a snapshot: sqrt of the median fluid particle volume."""
+    vol = snap.get("volume")
+    if vol is None:
+        raise ValueError("snapshot has no volume array")
+    return float(np.sqrt(np.median(vol[snap["kind"] == PARTICLE_KINDS["fluid"]])))
+
+
+def near_wall_rows(snap, dx, side="lower", kinds=("fluid",)):
+    """The first particle row next to a wall: (x, u) of the particles of `kinds`.
+
+    The particles are binned in x with width dx; in each bin the one with the
+    lowest y (side "lower") or the highest (side "upper") is kept.  Returns
+    arrays sorted by x, for sign_changes of u along a wall.
+    """
+    sel = np.isin(snap["kind"], [PARTICLE_KINDS[k] for k in kinds])
+    x, y, u = snap["x"][sel], snap["y"][sel], snap["u"][sel]
+    bins = np.floor(x / dx + 0.5).astype(np.int64)
+    order = np.lexsort((y if side == "lower" else -y, bins))
+    first = np.ones(len(order), bool)
+    first[1:] = bins[order][1:] != bins[order][:-1]
+    pick = order[first]
+    return x[pick], y[pick], u[pick]
+
+
+def contour_field(ax, snap, field, dx, solid=None, levels=21, cmap="RdBu_r", label=None, max_edge=2.0):
+    """Filled contours of a snapshot field over the non-dummy particles.
+
+    Triangulates the fluid, boundary, inlet and outlet particles (kind != dummy)
+    and masks the triangles with an edge longer than max_edge * dx or whose
+    centroid `solid(xc, yc)` (vectorised, True inside a solid) says is solid.
+    Returns the colour bar.
+    """
+    import matplotlib.tri as mtri
+    import matplotlib.pyplot as plt
+    sel = snap["kind"] != PARTICLE_KINDS["dummy"]
+    x, y, f = snap["x"][sel], snap["y"][sel], snap[field][sel]
+    tri = mtri.Triangulation(x, y)
+    t = tri.triangles
+    xt, yt = x[t], y[t]
+    edges = np.hypot(xt - np.roll(xt, 1, axis=1), yt - np.roll(yt, 1, axis=1)).max(axis=1)
+    mask = (edges > max_edge * dx) | ~np.all(np.isfinite(f[t]), axis=1)
+    if solid is not None:
+        mask |= np.asarray(solid(xt.mean(axis=1), yt.mean(axis=1)), bool)
+    tri.set_mask(mask)
+    fin = f[np.isfinite(f)]
+    lv = np.linspace(fin.min(), fin.max(), levels) if np.ndim(levels) == 0 else levels
+    if np.ndim(levels) == 0 and lv[0] == lv[-1]:
+        lv = np.linspace(lv[0] - 1e-12, lv[0] + 1e-12, levels)
+    cs = ax.tricontourf(tri, np.nan_to_num(f), levels=lv, cmap=cmap, extend="neither")
+    ax.set_aspect("equal")
+    cb = plt.colorbar(cs, ax=ax, shrink=0.9)
+    if label:
+        cb.set_label(label)
+    return cb
 
 
 def l2_relative(coord, values, ref_coord, ref_values):
@@ -137,23 +354,28 @@ def run_eisph(eisph, case_file, out_dir, sets=()):
     return rc == 0
 
 
-def obtain_run(args, case, case_file):
+def obtain_run(args, case, case_file, case_sets=()):
     """Results directory of a case, running the solver if asked to.
 
+    case_sets are the case's own KEY=VALUE overrides (a variant of a case
+    file, e.g. another outlet rule); they are passed after the --set options
+    of the command line, so the variant stays what its name says.
     Returns (run_dir or None, failed): None with failed=False means the
     results are missing and --run was not given (a hint is printed).
     """
     run_dir = Path(args.out) / case
     have = (run_dir / "summary.json").is_file()
+    sets = list(args.set) + list(case_sets)
     if args.rerun or (args.run and not have):
-        if not run_eisph(args.eisph, case_file, run_dir, args.set):
+        if not run_eisph(args.eisph, case_file, run_dir, sets):
             return None, True
         if not (run_dir / "summary.json").is_file():
             print(f"error: {run_dir}/summary.json not written by the run", file=sys.stderr)
             return None, True
     elif not have:
+        extra = "".join(f" --set {kv}" for kv in sets)
         print(f"skip {case}: no {run_dir}/summary.json; produce it with --run, or with\n"
-              f"    {args.eisph} run {case_file} --out {run_dir}", file=sys.stderr)
+              f"    {args.eisph} run {case_file} --out {run_dir}{extra}", file=sys.stderr)
         return None, False
     return run_dir, False
 
@@ -195,3 +417,12 @@ def write_table(path_stem, columns, rows, title="", notes=()):
         for note in notes:
             f.write(f"\n{note}\n")
     return csv_path, md_path
+
+
+def save_figure(fig, path):
+    """tight_layout, save as PNG at 150 dpi, close; returns the path."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+    return path
