@@ -10,8 +10,8 @@ shared/reference/fv/cylinder_*:
                                half (theta >= 0); the bottom-top asymmetry (Fig. 24)
     Cd, Cd_pressure, Cd_viscous, Cl   against cylinder_forces.csv (Cd = Fx / (0.5 rho U^2 D))
 
-The cases are `uniform` (cases/cylinder/uniform.toml, the case's outlet rule)
-and `uniform_outlet_copy`: the same file run with
+The cases are `cylinder_uniform` (cases/cylinder/uniform.toml, its outlet rule)
+and `cylinder_uniform_outlet_copy`: the same file run with
 --set solver.outlet_pressure=copy (the paper's outlet), so the table also
 compares the two outlet pressure treatments, with p along the channel's
 mid-height y = 2.5 D from the last snapshot (its slope in the interior and
@@ -33,16 +33,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import common  # noqa: E402
 
 # case -> (case file under cases/, the case's own --set overrides)
-CASES = {"uniform": ("cylinder/uniform.toml", ()),
-         "uniform_outlet_copy": ("cylinder/uniform.toml", ("solver.outlet_pressure=copy",))}
+CASES = {"cylinder_uniform": ("cylinder/uniform.toml", ()),
+         "cylinder_uniform_outlet_copy": ("cylinder/uniform.toml", ("solver.outlet_pressure=copy",))}
 D, H, L = 0.1, 0.5, 1.0              # diameter, channel height and length
 CENTRE, RADIUS = (0.15, 0.25), 0.05
 U_IN, RHO = 0.2, 1.0
 BODY = "cylinder"
 INTERIOR = (0.6, 0.9)                # x range of the interior pressure slope on the mid-height
 OUTLET_CELLS = 3                     # the outlet slope: over the last OUTLET_CELLS spacings
-STYLE = {"uniform": dict(color="tab:red", ls="-", marker="o"),
-         "uniform_outlet_copy": dict(color="tab:blue", ls="--", marker="s")}
+STYLE = {"cylinder_uniform": dict(color="tab:red", ls="-", marker="o"),
+         "cylinder_uniform_outlet_copy": dict(color="tab:blue", ls="--", marker="s")}
 
 
 def load_references():
@@ -230,7 +230,7 @@ def plot_contours(out, case, res):
         ax.set_title(f"Cylinder ({case}): {field} at t = {snap['time']:g} s")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        paths.append(common.save_figure(fig, out / f"cylinder_{case}_{field}.png"))
+        paths.append(common.save_figure(fig, out / f"{case}_{field}.png"))
     return paths
 
 

@@ -33,12 +33,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import common  # noqa: E402
 
 # case -> (case file under cases/, the case's own --set overrides)
-CASES = {"uniform": ("duct/uniform.toml", ())}
+CASES = {"duct_uniform": ("duct/uniform.toml", ())}
 D = 0.1
 STATIONS = {"x3D": 3, "x4D": 4, "x10D": 10}  # profile line -> x / D
-PAPER_L2_X3D = {"uniform": 0.0622}  # the paper's l2 of u at x = 3D
+PAPER_L2_X3D = {"duct_uniform": 0.0622}  # the paper's l2 of u at x = 3D
 P_FROM = 4 * D  # the centreline pressure is compared for x >= 4D
-STYLE = {"uniform": dict(color="tab:red", ls="-", lw=1.3)}
+STYLE = {"duct_uniform": dict(color="tab:red", ls="-", lw=1.3)}
 
 
 def lower_wall(x):
@@ -195,7 +195,7 @@ def plot_contours(out, case, res):
         ax.set_title(f"Duct ({case}): {field} at t = {snap['time']:g} s")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        paths.append(common.save_figure(fig, out / f"duct_{case}_{field}.png"))
+        paths.append(common.save_figure(fig, out / f"{case}_{field}.png"))
     return paths
 
 
