@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include "neighbours/point_grid.hpp"
 
 namespace eisph {
 namespace {
@@ -337,39 +337,6 @@ struct Candidate {
   int layer = 0;
 };
 
-// A uniform hash grid of cell dx over the particles added so far (periodic in x if asked).
-class NearGrid {
- public:
-  NearGrid(const ParticleSet& particles, double x_origin, double dx, double period)
-      : p_(particles), x0_(x_origin), dx_(dx),
-        columns_(period > 0 ? std::max(1L, std::lround(period / dx)) : 0) {}
-  void insert(std::size_t a) { cells_[key(cell_x(p_.x[a]), cell_y(p_.y[a]))].push_back(a); }
-  template <class Skip>
-  bool any_within(Point q, double r, const Skip& skip) const {
-    const long cx = cell_x(q[0]), cy = cell_y(q[1]);
-    for (long ix = cx - 1; ix <= cx + 1; ++ix)
-      for (long iy = cy - 1; iy <= cy + 1; ++iy) {
-        const auto it = cells_.find(key(ix, iy));
-        if (it == cells_.end()) continue;
-        for (const std::size_t a : it->second)
-          if (!skip(a) && std::hypot(p_.separation_x(q[0], p_.x[a]), q[1] - p_.y[a]) < r) return true;
-      }
-    return false;
-  }
-
- private:
-  long cell_x(double x) const { return static_cast<long>(std::floor((x - x0_) / dx_)); }
-  long cell_y(double y) const { return static_cast<long>(std::floor(y / dx_)); }
-  std::int64_t key(long ix, long iy) const {
-    if (columns_ > 0) ix = ((ix % columns_) + columns_) % columns_;
-    return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::int64_t>(static_cast<std::uint32_t>(iy));
-  }
-  const ParticleSet& p_;
-  double x0_, dx_;
-  long columns_;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
-};
-
 }  // namespace
 
 ParticleSet make_channel(const ChannelGeometry& g) {
@@ -621,8 +588,8 @@ ParticleSet make_channel(const ChannelGeometry& g) {
   }
 
   // --- Dummies, layer by layer (the shallower of two coincident dummies is kept).
-  NearGrid grid(particles, g.x_min, dx, period);
-  for (std::size_t a = 0; a < particles.size(); ++a) grid.insert(a);
+  PointGrid grid(dx, period, g.x_min);  // the particles added so far
+  for (std::size_t a = 0; a < particles.size(); ++a) grid.insert(a, particles.x[a], particles.y[a]);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& c1, const Candidate& c2) { return c1.layer < c2.layer; });
   for (const Candidate& c : candidates) {
@@ -641,11 +608,15 @@ ParticleSet make_channel(const ChannelGeometry& g) {
     const auto own_ring = [&](std::size_t a) {
       return body && particles.kind[a] == ParticleKind::dummy && particles.group[a] == group;
     };
-    if (grid.any_within(q, 0.5 * dx * (1 - 1e-9), own_ring)) continue;
+    const double too_close = 0.5 * dx * (1 - 1e-9);
+    if (grid.any_near(q[0], q[1], [&](std::size_t a) {
+          return !own_ring(a) && std::hypot(particles.separation_x(q[0], particles.x[a]), q[1] - particles.y[a]) < too_close;
+        }))
+      continue;
     const auto d = static_cast<std::size_t>(particles.add(q[0], q[1], c.volume, ParticleKind::dummy));
     particles.link[d] = static_cast<int>(fluid_count) + c.node;
     particles.group[d] = particles.group[fluid_count + static_cast<std::size_t>(c.node)];
-    grid.insert(d);
+    grid.insert(d, q[0], q[1]);
   }
   return particles;
 }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
-#include <unordered_map>
+
+#include "neighbours/point_grid.hpp"
 
 namespace eisph {
 namespace {
@@ -16,34 +16,6 @@ struct Candidate {
   double volume = 0;
   int source = 0;
   int layer = 0;
-};
-
-// A hash grid of cell `cell` over the particles placed so far.
-class Grid {
- public:
-  Grid(const ParticleSet& particles, double cell) : p_(particles), cell_(cell) {}
-  void insert(std::size_t a) { cells_[key(cell_of(p_.x[a]), cell_of(p_.y[a]))].push_back(a); }
-  // Any particle closer than r (r <= cell) to q.
-  bool any_within(P q, double r) const {
-    const std::int64_t i = cell_of(q[0]), j = cell_of(q[1]);
-    for (std::int64_t di = -1; di <= 1; ++di)
-      for (std::int64_t dj = -1; dj <= 1; ++dj) {
-        const auto it = cells_.find(key(i + di, j + dj));
-        if (it == cells_.end()) continue;
-        for (const std::size_t a : it->second)
-          if (std::hypot(p_.x[a] - q[0], p_.y[a] - q[1]) < r) return true;
-      }
-    return false;
-  }
-
- private:
-  std::int64_t cell_of(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_)); }
-  static std::uint64_t key(std::int64_t i, std::int64_t j) {
-    return (static_cast<std::uint64_t>(i) << 32) ^ (static_cast<std::uint64_t>(j) & 0xffffffffu);
-  }
-  const ParticleSet& p_;
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
 };
 
 }  // namespace
@@ -80,20 +52,24 @@ void add_dummies(ParticleSet& particles, const MeshDomain& domain, const std::ve
 
   double largest = 0;
   for (const double s : particles.spacing) largest = std::max(largest, s);
-  Grid grid(particles, largest);
-  for (std::size_t a = 0; a < particles.size(); ++a) grid.insert(a);
+  PointGrid grid(largest);  // the particles placed so far
+  for (std::size_t a = 0; a < particles.size(); ++a) grid.insert(a, particles.x[a], particles.y[a]);
   // Layer by layer, so that of two coincident dummies the shallower is kept.
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.layer < b.layer; });
   for (const Candidate& c : candidates) {
     const DummySource& s = sources[static_cast<std::size_t>(c.source)];
     // In the fluid, or on its boundary (within a quarter spacing): not a dummy.
     if (domain.in_fluid(c.x[0], c.x[1], 0.25 * s.spacing)) continue;
-    if (grid.any_within(c.x, 0.5 * s.spacing * (1 - 1e-9))) continue;
+    const double too_close = 0.5 * s.spacing * (1 - 1e-9);
+    if (grid.any_near(c.x[0], c.x[1], [&](std::size_t a) {
+          return std::hypot(particles.x[a] - c.x[0], particles.y[a] - c.x[1]) < too_close;
+        }))
+      continue;
     const auto d = static_cast<std::size_t>(particles.add(c.x[0], c.x[1], c.volume, ParticleKind::dummy));
     particles.spacing.push_back(s.spacing);
     particles.link[d] = s.particle;
     particles.group[d] = particles.group[static_cast<std::size_t>(s.particle)];
-    grid.insert(d);
+    grid.insert(d, c.x[0], c.x[1]);
   }
 }
 

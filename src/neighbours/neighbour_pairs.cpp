@@ -68,6 +68,13 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
       in_cell[fill[static_cast<std::size_t>(cell_index[a])]++] = static_cast<int>(a);
   }
 
+  // Room for the pairs, as many per particle as a lattice of the largest
+  // spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more (the
+  // rebuild every Lagrangian step spent a fifth of its time growing these).
+  const double per_particle = 1.1 * 3.14159 * std::pow(QuarticKernel::support_factor * h_over_dx, 2);
+  const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
+  for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.w, &pairs.gx, &pairs.gy, &pairs.h}) column->reserve(expected);
+  pairs.neighbour.reserve(expected);
   const QuarticKernel uniform_kernel(h_over_dx * particles.dx);
   for (std::size_t a = 0; a < n; ++a) {
     const double xa = particles.x[a], ya = particles.y[a];

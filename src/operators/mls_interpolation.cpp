@@ -1,11 +1,14 @@
 #include "operators/mls_interpolation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Dense>
+
+#include "neighbours/point_grid.hpp"
 
 namespace eisph {
 
@@ -17,9 +20,15 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
     const double sx = dx / h, sy = dy / h;  // scaled for conditioning
     return Basis(1.0, sx, sy, sx * sx, sx * sy, sy * sy);
   };
-  const auto distance = [&](std::size_t s, std::size_t b) {
-    return std::hypot(particles.separation_x(points[s].x, particles.x[b]), particles.y[b] - points[s].y);
-  };
+  const auto offset_x = [&](std::size_t s, std::size_t b) { return -particles.separation_x(points[s].x, particles.x[b]); };
+  // The particles taking part, in a grid of cells as wide as the widest support.
+  const bool uniform = particles.uniform();
+  double widest = kernel.support_radius();
+  if (!uniform)
+    for (const double sb : particles.spacing) widest = std::max(widest, kernel.support_radius() * sb / particles.dx);
+  PointGrid grid(widest, particles.period_x, particles.x_origin);
+  for (std::size_t b = 0; b < particles.size(); ++b)
+    if (excluded.empty() || !excluded[b]) grid.insert(b, particles.x[b], particles.y[b]);
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<int> near;
   std::vector<double> weight;
@@ -27,30 +36,31 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
     near.clear();
     weight.clear();
     QuarticKernel local = kernel;
-    if (!particles.uniform()) {
-      std::size_t nearest = 0;
+    if (!uniform) {  // h of the nearest particle (one is always within the widest support)
+      std::size_t nearest = particles.size();
       double closest = std::numeric_limits<double>::infinity();
-      for (std::size_t b = 0; b < particles.size(); ++b) {
-        if (!excluded.empty() && excluded[b]) continue;
-        const double r = distance(s, b);
-        if (r < closest) closest = r, nearest = b;
-      }
+      grid.for_each_near(points[s].x, points[s].y, [&](std::size_t b) {
+        const double r2 = std::pow(offset_x(s, b), 2) + std::pow(particles.y[b] - points[s].y, 2);
+        if (r2 < closest) closest = r2, nearest = b;
+      });
+      if (nearest == particles.size())
+        throw std::runtime_error("MLS interpolation: no particle near the sample point (" + std::to_string(points[s].x) +
+                                 ", " + std::to_string(points[s].y) + ")");
       local = QuarticKernel(kernel.h() * particles.spacing[nearest] / particles.dx);
     }
     h = local.h();
     const double radius = local.support_radius();
     Eigen::Matrix<double, 6, 6> moment = Eigen::Matrix<double, 6, 6>::Zero();
-    for (std::size_t b = 0; b < particles.size(); ++b) {
-      if (!excluded.empty() && excluded[b]) continue;
-      const double dx = -particles.separation_x(points[s].x, particles.x[b]), dy = particles.y[b] - points[s].y;
-      const double r = std::hypot(dx, dy);
-      if (r >= radius) continue;
-      const double wb = particles.volume[b] * local.value(r);
+    grid.for_each_near(points[s].x, points[s].y, [&](std::size_t b) {
+      const double dx = offset_x(s, b), dy = particles.y[b] - points[s].y;
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= radius * radius) return;
+      const double wb = particles.volume[b] * local.value(std::sqrt(r2));
       const Basis pb = basis(dx, dy);
       moment.noalias() += wb * pb * pb.transpose();
       near.push_back(static_cast<int>(b));
       weight.push_back(wb);
-    }
+    });
     const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(moment);
     if (near.size() < 6 || lu.rank() < 6)
       throw std::runtime_error("MLS interpolation: too few particles around the sample point (" +
@@ -58,7 +68,7 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
     const Basis c = lu.solve(Basis::Unit(0));  // M^{-1} P(0), M symmetric
     for (std::size_t k = 0; k < near.size(); ++k) {
       const auto b = static_cast<std::size_t>(near[k]);
-      const double psi = c.dot(basis(-particles.separation_x(points[s].x, particles.x[b]), particles.y[b] - points[s].y)) * weight[k];
+      const double psi = c.dot(basis(offset_x(s, b), particles.y[b] - points[s].y)) * weight[k];
       triplets.emplace_back(static_cast<int>(s), near[k], psi);
     }
   }

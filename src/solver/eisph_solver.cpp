@@ -13,10 +13,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
                                   const ParticleSet& particles, const CaseConfig::Solver& settings) {
   PressureSystem system = fold_pressure_system(laplacian, boundary, particles);

@@ -9,8 +9,10 @@
 // inactive() marks it.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -53,7 +55,14 @@ struct ParticleLoss {
   std::size_t crossed_wall = 0;  // fluid particles found outside the fluid region (taken out)
   std::size_t near_wall = 0;     // fluid particles closer than 0.1 dx to a wall particle, at the last step
   std::size_t pushed_off_wall = 0;  // corrections of the wall guard (solver/wall_guard.hpp), summed over the run
+  // Where and when the last lost particle was found (NaN while none is lost).
+  double last_lost_x = std::numeric_limits<double>::quiet_NaN(), last_lost_y = last_lost_x, last_lost_time = last_lost_x;
 };
+
+// Wall-clock seconds since `start` (the solvers' phase timers).
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Whether (x, y) is in the fluid region (on its boundary counts as inside).
 using DomainTest = std::function<bool(double, double)>;

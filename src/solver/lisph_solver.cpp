@@ -4,7 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/case_particles.hpp"
+#include "boundary/boundary_conditions.hpp"
+#include "operators/operator_set.hpp"
 #include "linalg/poisson_solver.hpp"
 #include "solver/time_step.hpp"
 
@@ -14,57 +15,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
 
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
-    : config_(config),
-      in_domain_(std::move(in_domain)),
-      particles_(make_case_particles(config)),
-      kernel_(config.kernel.h_over_dx * particles_.dx),
-      inactive_(particles_.size(), false),
-      u_ref_(config.reference.velocity),
-      l_ref_(config.reference.length),
+    : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
       rho_(config.fluid.rho),
-      nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force_x),
-      force_y_(config.fluid.body_force_y),
       shift_(config.solver.particle_shifting) {
-  if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("LisphSolver: reference velocity and length must be > 0");
-  if (!in_domain_) throw std::invalid_argument("LisphSolver: no domain test");
   dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
-  assign_initial_volumes(particles_, config.kernel);                      // eq. 23 on a mesh, then fixed
-  state_ = initial_flow_state(particles_);  // walls and inlets moving from t = 0, outlets at their pressure
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
-  setup_seconds_ = seconds_since(setup_start_);
-}
-
-void LisphSolver::set_state(FlowState state) {
-  if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
-    throw std::invalid_argument("LisphSolver::set_state: field sizes do not match the particles");
-  state_ = std::move(state);
-}
-
-void LisphSolver::set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                                const std::vector<bool>& inactive) {
-  if (x.size() != particles_.size() || y.size() != particles_.size() || inactive.size() != particles_.size())
-    throw std::invalid_argument("LisphSolver::set_positions: array sizes do not match the particles");
-  particles_.x = x;
-  particles_.y = y;
-  inactive_ = inactive;
-  loss_.crossed_wall = static_cast<std::size_t>(std::count(inactive_.begin(), inactive_.end(), true));
+  finish_setup();
 }
 
 StepResult LisphSolver::step() {
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   ParticleSet& ps = active.particles;
-  const auto n = static_cast<Eigen::Index>(ps.size());
   Eigen::VectorXd u = gather(state_.u, active), v = gather(state_.v, active);
-  Eigen::VectorXd fluid = Eigen::VectorXd::Zero(n);  // 1 on fluid particles
-  for (Eigen::Index a = 0; a < n; ++a)
-    if (ps.kind[static_cast<std::size_t>(a)] == ParticleKind::fluid) fluid[a] = 1.0;
+  const Eigen::VectorXd fluid = fluid_indicator(ps);
   const std::vector<double> x_n = ps.x, y_n = ps.y;
 
   // 0. Positions advanced: x* = x^n + dt u^n (fluid).
@@ -169,13 +137,10 @@ StepResult LisphSolver::step() {
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);
-  state_.time += dt_;
-  ++state_.step;
   times_.projection += seconds_since(start);
 
-  // 6. Fluid particles that crossed a wall leave the equations.
-  loss_.pushed_off_wall += wall_guard_.apply(particles_, inactive_, state_.u, state_.v);
-  loss_.crossed_wall += take_out_lost_particles(particles_, in_domain_, inactive_, state_);
+  // 6. The wall guard; fluid particles that crossed a wall leave the equations.
+  end_of_step();
   return result;
 }
 

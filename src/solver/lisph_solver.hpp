@@ -50,63 +50,29 @@
 // dt (u^{n+1} - u^n)/2 = O(dt^2), and the next step rebuilds anyway.
 #pragma once
 
-#include <chrono>
-#include <memory>
-#include <optional>
-
-#include "boundary/boundary_conditions.hpp"
-#include "solver/flow_solver.hpp"
-#include "solver/moving_particles.hpp"
-#include "operators/operator_set.hpp"
-#include "solver/wall_guard.hpp"
+#include "solver/lagrangian_solver.hpp"
 
 namespace eisph {
 
-class LisphSolver final : public FlowSolver {
+class LisphSolver final : public LagrangianSolver {
  public:
   LisphSolver(const CaseConfig& config, DomainTest in_domain);
 
   StepResult step() override;
 
   SolverMethod method() const override { return SolverMethod::lisph; }
-  bool particles_move() const override { return true; }
-  const ParticleSet& particles() const override { return particles_; }
-  const QuarticKernel& kernel() const override { return kernel_; }
-  const FlowState& state() const override { return state_; }
-  void set_state(FlowState state) override;
-  void set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<bool>& inactive) override;
-  double dt() const override { return dt_; }
-  double reference_velocity() const override { return u_ref_; }
-  double reference_length() const override { return l_ref_; }
-  const PhaseTimes& phase_times() const override { return times_; }
-  double setup_seconds() const override { return setup_seconds_; }
   double poisson_setup_seconds() const override { return poisson_setup_seconds_; }
   std::size_t pressure_unknowns() const override { return unknowns_; }
   bool pressure_singular() const override { return singular_; }
-  std::size_t neighbour_pairs() const override { return pair_count_; }
-  std::size_t interpolated_mirror_points() const override { return interpolated_mirrors_; }
-  ParticleLoss particle_loss() const override { return loss_; }
-  const std::vector<bool>& inactive() const override { return inactive_; }
   // max over fluid particles of |D u^{n+1}| L_ref / U_ref after the last
   // projection (D at the step's x*).
   double max_divergence() const { return max_divergence_; }
   double rms_divergence() const { return rms_divergence_; }  // the same, root mean square over fluid particles
 
  private:
-  std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
-  CaseConfig config_;
-  DomainTest in_domain_;
-  ParticleSet particles_;  // all particles; fluid positions change
-  QuarticKernel kernel_;
-  std::vector<bool> inactive_;
-  double dt_ = 0, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_, shift_;
-  FlowState state_;
-  PhaseTimes times_;
-  ParticleLoss loss_;
-  WallGuard wall_guard_{particles_};  // keeps fluid particles off the walls (after the positions' update)
-  double setup_seconds_ = 0, poisson_setup_seconds_ = 0, max_divergence_ = 0, rms_divergence_ = 0;
-  std::size_t unknowns_ = 0, pair_count_ = 0, interpolated_mirrors_ = 0;
+  double rho_, shift_;
+  double poisson_setup_seconds_ = 0, max_divergence_ = 0, rms_divergence_ = 0;
+  std::size_t unknowns_ = 0;
   bool singular_ = false;
 };
 

@@ -40,9 +40,10 @@ void scatter(const Eigen::VectorXd& active_values, const ActiveSet& active, Eige
 double wrap_periodic(const ParticleSet& particles, double x);
 
 // Marks the active fluid particles outside the domain inactive and zeroes
-// their u, v, p; returns how many it marked.
+// their u, v, p; counts them in loss.crossed_wall and records the last one's
+// place and the state's time in loss.last_lost_*; returns how many it marked.
 std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in_domain,
-                                    std::vector<bool>& inactive, FlowState& state);
+                                    std::vector<bool>& inactive, FlowState& state, ParticleLoss& loss);
 
 // Fluid particles with a wall particle closer than `distance` (from the pairs).
 std::size_t count_near_wall(const ParticleSet& particles, const NeighbourPairs& pairs, double distance);

@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 
+#include "neighbours/point_grid.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
@@ -50,11 +51,9 @@ class WallGuard {
     double x, y, nx, ny, spacing;
   };
   std::vector<Wall> walls_;
-  // A uniform grid of the walls, cells of width cell_, for the nearest-wall search.
-  double cell_ = 1, x0_ = 0, y0_ = 0;
-  long nx_ = 0, ny_ = 0;
-  std::vector<std::size_t> start_;
-  std::vector<int> in_cell_;
+  // The walls in a grid of cells of 3 spacings: a particle within 1.5
+  // spacings of a wall finds its nearest wall particle among the 3 x 3 cells.
+  PointGrid grid_;
   double period_x_ = 0;
 };
 

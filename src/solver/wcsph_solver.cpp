@@ -4,7 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/case_particles.hpp"
+#include "boundary/boundary_conditions.hpp"
+#include "operators/operator_set.hpp"
 #include "solver/time_step.hpp"
 
 namespace eisph {
@@ -13,57 +14,30 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
 constexpr double tait_gamma = 7.0;
 
 }  // namespace
 
 WcsphSolver::WcsphSolver(const CaseConfig& config, DomainTest in_domain)
-    : config_(config),
-      in_domain_(std::move(in_domain)),
-      particles_(make_case_particles(config)),
-      kernel_(config.kernel.h_over_dx * particles_.dx),
-      inactive_(particles_.size(), false),
-      u_ref_(config.reference.velocity),
-      l_ref_(config.reference.length),
+    : LagrangianSolver(config, std::move(in_domain), "WcsphSolver"),
       rho0_(config.fluid.rho),
-      nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force_x),
-      force_y_(config.fluid.body_force_y),
       delta_(config.solver.delta_sph),
       alpha_(config.solver.artificial_viscosity) {
-  if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("WcsphSolver: reference velocity and length must be > 0");
-  if (!in_domain_) throw std::invalid_argument("WcsphSolver: no domain test");
   c_ = config.solver.sound_speed > 0 ? config.solver.sound_speed : 10 * u_ref_;  // 0: not read from a file
   tait_b_ = rho0_ * c_ * c_ / tait_gamma;
   dt_ = wcsph_time_step(config.time.courant, kernel_.h(), c_, u_ref_, nu_);
-  assign_initial_volumes(particles_, config.kernel);  // eq. 23 on a mesh
   const auto n = static_cast<Eigen::Index>(particles_.size());
   mass_ = rho0_ * Eigen::Map<const Eigen::VectorXd>(particles_.volume.data(), n);
   rho_ = Eigen::VectorXd::Constant(n, rho0_);
-  state_ = initial_flow_state(particles_);  // walls moving from t = 0
-  setup_seconds_ = seconds_since(setup_start_);
+  finish_setup();
 }
 
 double WcsphSolver::pressure_of(double rho) const { return tait_b_ * (std::pow(rho / rho0_, tait_gamma) - 1.0); }
 double WcsphSolver::density_of(double p) const { return rho0_ * std::pow(1.0 + p / tait_b_, 1.0 / tait_gamma); }
 
 void WcsphSolver::set_state(FlowState state) {
-  if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
-    throw std::invalid_argument("WcsphSolver::set_state: field sizes do not match the particles");
-  state_ = std::move(state);
+  LagrangianSolver::set_state(std::move(state));
   for (Eigen::Index a = 0; a < rho_.size(); ++a) rho_[a] = density_of(state_.p[a]);
-}
-
-void WcsphSolver::set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                                const std::vector<bool>& inactive) {
-  if (x.size() != particles_.size() || y.size() != particles_.size() || inactive.size() != particles_.size())
-    throw std::invalid_argument("WcsphSolver::set_positions: array sizes do not match the particles");
-  particles_.x = x;
-  particles_.y = y;
-  inactive_ = inactive;
-  loss_.crossed_wall = static_cast<std::size_t>(std::count(inactive_.begin(), inactive_.end(), true));
 }
 
 double WcsphSolver::max_density_deviation() const {
@@ -148,9 +122,7 @@ StepResult WcsphSolver::step() {
 
   // Symplectic Euler: u^{n+1} = u^n + dt a^n, rho^{n+1} = rho^n + dt drho^n, x^{n+1} = x^n + dt u^{n+1}.
   start = Clock::now();
-  Eigen::VectorXd fluid = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-  for (std::size_t a = 0; a < n; ++a)
-    if (ps.kind[a] == ParticleKind::fluid) fluid[static_cast<Eigen::Index>(a)] = 1.0;
+  const Eigen::VectorXd fluid = fluid_indicator(ps);
   Eigen::VectorXd u_new = u + dt_ * ax, v_new = v + dt_ * ay;
   boundary.apply_velocity(u_new, v_new);
   rho += dt_ * drho;  // fluid and boundary particles (drho = 0 elsewhere)
@@ -176,12 +148,9 @@ StepResult WcsphSolver::step() {
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);
   scatter(rho, active, rho_);
-  state_.time += dt_;
-  ++state_.step;
   times_.projection += seconds_since(start);
 
-  loss_.pushed_off_wall += wall_guard_.apply(particles_, inactive_, state_.u, state_.v);
-  loss_.crossed_wall += take_out_lost_particles(particles_, in_domain_, inactive_, state_);
+  end_of_step();  // the wall guard; fluid particles that crossed a wall leave the equations
   return result;
 }
 

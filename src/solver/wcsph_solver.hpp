@@ -57,42 +57,21 @@
 // Fluid particles outside the fluid region are taken out as in lisph.
 #pragma once
 
-#include <chrono>
-
-#include "boundary/boundary_conditions.hpp"
-#include "solver/flow_solver.hpp"
-#include "solver/moving_particles.hpp"
-#include "operators/operator_set.hpp"
-#include "solver/wall_guard.hpp"
+#include "solver/lagrangian_solver.hpp"
 
 namespace eisph {
 
-class WcsphSolver final : public FlowSolver {
+class WcsphSolver final : public LagrangianSolver {
  public:
   WcsphSolver(const CaseConfig& config, DomainTest in_domain);
 
   StepResult step() override;
 
   SolverMethod method() const override { return SolverMethod::wcsph; }
-  bool particles_move() const override { return true; }
-  const ParticleSet& particles() const override { return particles_; }
-  const QuarticKernel& kernel() const override { return kernel_; }
-  const FlowState& state() const override { return state_; }
   void set_state(FlowState state) override;  // rho from p by the inverse Tait law
-  void set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<bool>& inactive) override;
-  double dt() const override { return dt_; }
-  double reference_velocity() const override { return u_ref_; }
-  double reference_length() const override { return l_ref_; }
-  const PhaseTimes& phase_times() const override { return times_; }
-  double setup_seconds() const override { return setup_seconds_; }
   double poisson_setup_seconds() const override { return 0; }
   std::size_t pressure_unknowns() const override { return 0; }
   bool pressure_singular() const override { return false; }
-  std::size_t neighbour_pairs() const override { return pair_count_; }
-  std::size_t interpolated_mirror_points() const override { return interpolated_mirrors_; }
-  ParticleLoss particle_loss() const override { return loss_; }
-  const std::vector<bool>& inactive() const override { return inactive_; }
   double max_density_deviation() const override;
   double sound_speed() const { return c_; }
   const Eigen::VectorXd& density() const { return rho_; }
@@ -102,20 +81,8 @@ class WcsphSolver final : public FlowSolver {
   double density_of(double p) const;
 
  private:
-  std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
-  CaseConfig config_;
-  DomainTest in_domain_;
-  ParticleSet particles_;
-  QuarticKernel kernel_;
-  std::vector<bool> inactive_;
-  double dt_, u_ref_, l_ref_, rho0_, nu_, force_x_, force_y_, delta_, alpha_, c_ = 0, tait_b_ = 0;
+  double rho0_, delta_, alpha_, c_ = 0, tait_b_ = 0;
   Eigen::VectorXd mass_, rho_;  // m_a = rho0 V_a, rho_a (all particles)
-  FlowState state_;
-  PhaseTimes times_;
-  ParticleLoss loss_;
-  WallGuard wall_guard_{particles_};  // keeps fluid particles off the walls (after the positions' update)
-  double setup_seconds_ = 0;
-  std::size_t pair_count_ = 0, interpolated_mirrors_ = 0;
 };
 
 }  // namespace eisph

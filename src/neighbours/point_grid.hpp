@@ -1,0 +1,82 @@
+// A hash grid of points for "which points lie near q" queries: the one
+// spatial index of the code outside the pair search (which bucket-sorts all
+// particles at once, neighbours/neighbour_pairs.cpp). Its users:
+//   - MLS interpolation (operators/mls_interpolation.cpp): the particles
+//     around each sample or mirror point, every step in the Lagrangian modes;
+//   - the channel and mesh dummy layers (geometry/channel.cpp,
+//     geometry/mesh_dummies.cpp): is a candidate dummy too close to a
+//     particle placed so far (points are inserted as they are placed);
+//   - the wall guard (solver/wall_guard.cpp): the wall particles near a
+//     moving fluid particle.
+// Cells are squares of side `cell`; for_each_near(x, y, f) calls f(i) for
+// every point i in the 3 x 3 cells around (x, y), so it visits every point
+// closer than `cell` to (x, y) (and some farther: the caller measures the
+// distance). With a period (> 0), x wraps: the period is cut into
+// max(3, floor(period / cell)) columns, each at least `cell` wide or, with
+// three columns, all of them visited by every query; the caller takes x
+// distances to the nearest image (ParticleSet::separation_x). Any x may be
+// inserted or queried: x and x + period fall in the same column.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace eisph {
+
+class PointGrid {
+ public:
+  // Cells of side >= cell; x periodic with `period` from `x_origin` if period > 0.
+  explicit PointGrid(double cell, double period = 0, double x_origin = 0) : x0_(x_origin), cell_y_(cell) {
+    if (period > 0) {
+      columns_ = std::max<std::int64_t>(3, static_cast<std::int64_t>(std::floor(period / cell)));
+      cell_x_ = period / static_cast<double>(columns_);
+    } else {
+      cell_x_ = cell;
+    }
+  }
+
+  void insert(std::size_t i, double x, double y) { cells_[key(column(x), row(y))].push_back(i); }
+
+  template <class F>
+  void for_each_near(double x, double y, F&& f) const {
+    const std::int64_t cx = column(x), cy = row(y);
+    for (std::int64_t ix = cx - 1; ix <= cx + 1; ++ix)
+      for (std::int64_t iy = cy - 1; iy <= cy + 1; ++iy) {
+        const auto it = cells_.find(key(ix, iy));
+        if (it == cells_.end()) continue;
+        for (const std::size_t i : it->second) f(i);
+      }
+  }
+
+  // True if pred(i) holds for a point i visited by for_each_near(x, y).
+  template <class Pred>
+  bool any_near(double x, double y, Pred&& pred) const {
+    const std::int64_t cx = column(x), cy = row(y);
+    for (std::int64_t ix = cx - 1; ix <= cx + 1; ++ix)
+      for (std::int64_t iy = cy - 1; iy <= cy + 1; ++iy) {
+        const auto it = cells_.find(key(ix, iy));
+        if (it == cells_.end()) continue;
+        for (const std::size_t i : it->second)
+          if (pred(i)) return true;
+      }
+    return false;
+  }
+
+ private:
+  std::int64_t column(double x) const { return static_cast<std::int64_t>(std::floor((x - x0_) / cell_x_)); }
+  std::int64_t row(double y) const { return static_cast<std::int64_t>(std::floor(y / cell_y_)); }
+  std::uint64_t key(std::int64_t ix, std::int64_t iy) const {
+    if (columns_ > 0) ix = ((ix % columns_) + columns_) % columns_;
+    return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xffffffffu);
+  }
+
+  double x0_, cell_x_ = 1, cell_y_;
+  std::int64_t columns_ = 0;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace eisph
