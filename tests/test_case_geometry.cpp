@@ -8,6 +8,7 @@
 
 #include "case/case_reader.hpp"
 #include "case/expression.hpp"
+#include "geometry/channel.hpp"
 #include "case_file_test.hpp"
 
 namespace eisph {
@@ -279,6 +280,33 @@ TEST_F(CaseCavityPreset, LidCornersReferenceLinesAndBodyForceOfTheFile) {
   EXPECT_EQ(config.output.profile_times, (std::vector<double>{1, 10}));
   ASSERT_EQ(config.output.lines.size(), 1u);
   EXPECT_EQ(config.output.lines[0].name, "diagonal");
+}
+
+// lid_corners = "half": the corner particles (0, L) and (L, L) stay the side
+// walls' (group and dummies) and move at half the lid's velocity; every other
+// lid particle at the lid's, every other side-wall particle at rest.
+TEST_F(CaseCavityPreset, HalfLidCornersMoveAtHalfTheLidVelocity) {
+  const CaseConfig config = read_case(write_case("[cavity]\nn = 10\nlid_velocity = 2.0\nlid_corners = \"half\"\n"));
+  EXPECT_TRUE(config.geometry.ends_own_corners);
+  EXPECT_TRUE(config.geometry.mean_corner_velocity);
+  const ParticleSet p = make_channel(config.geometry);
+  int corners = 0, lid = 0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if (p.kind[a] != ParticleKind::boundary) continue;
+    const bool top = std::abs(p.y[a] - 1.0) < 1e-12, side = std::abs(p.x[a]) < 1e-12 || std::abs(p.x[a] - 1.0) < 1e-12;
+    if (top && side) {
+      ++corners;
+      EXPECT_DOUBLE_EQ(p.prescribed_u[a], 1.0) << "corner at x = " << p.x[a];
+      EXPECT_NE(p.group_names[static_cast<std::size_t>(p.group[a])], "upper");
+    } else if (top) {
+      ++lid;
+      EXPECT_DOUBLE_EQ(p.prescribed_u[a], 2.0);
+    } else {
+      EXPECT_DOUBLE_EQ(p.prescribed_u[a], 0.0) << "at (" << p.x[a] << ", " << p.y[a] << ")";
+    }
+  }
+  EXPECT_EQ(corners, 2);
+  EXPECT_EQ(lid, 9);
 }
 
 TEST_F(CaseCavityPreset, OverridesOfTheCavityReachTheGeometry) {

@@ -326,6 +326,9 @@ class CaseRun {
                                    1e3 * t.factorisation / steps, 1e3 * t.poisson_solve / steps);
     if (solver_.method() == SolverMethod::wcsph)
       text += fmt::format("; max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
+    if (loss.crossed_wall > 0)
+      text += fmt::format("; the last lost was found at ({:.6g}, {:.6g}), t = {:.6g} s", loss.last_lost_x, loss.last_lost_y,
+                          loss.last_lost_time);
     return text;
   }
 
@@ -398,6 +401,8 @@ class CaseRun {
       const ParticleLoss loss = solver_.particle_loss();
       text += fmt::format("particles lost {} (pushed off a wall {}, near a wall {})", loss.crossed_wall, loss.pushed_off_wall,
                           loss.near_wall);
+      if (loss.crossed_wall > 0)
+        text += fmt::format(", the last at ({:.4g}, {:.4g}), t = {:.4g} s", loss.last_lost_x, loss.last_lost_y, loss.last_lost_time);
       if (solver_.method() == SolverMethod::wcsph) text += fmt::format(", max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
       text += "   ";
     }
@@ -559,6 +564,8 @@ class CaseRun {
     summary["particles_moving"] = solver_.particles_move();
     summary["particles_lost"] = {{"crossed_wall", loss.crossed_wall}, {"pushed_off_wall", loss.pushed_off_wall},
                                  {"near_wall_last_step", loss.near_wall}};
+    if (loss.crossed_wall > 0)
+      summary["particles_lost"]["last_lost"] = {{"x", loss.last_lost_x}, {"y", loss.last_lost_y}, {"time", loss.last_lost_time}};
     if (solver_.method() == SolverMethod::wcsph) {
       summary["sound_speed"] = config_.solver.sound_speed;
       summary["max_density_deviation"] = solver_.max_density_deviation();

@@ -39,6 +39,7 @@ enum class PressureSolver {
 enum class LidCorners {
   wall,  // corner particles are at rest with the side walls (default)
   lid,   // corner particles move with the lid
+  half,  // corner particles at rest with the side walls' dummies, moving at half the lid's velocity
 };
 
 // What the dummies outside a pressure outlet hold.

@@ -282,7 +282,7 @@ std::vector<KeyDescriptor> make_case_keys() {
       integer_key("cavity.dummy_layers", Interval::closed(3, 10),
                   member(&C::cavity, &C::Cavity::dummy_layers)),
       word_key<LidCorners>("cavity.lid_corners",
-                           {{"wall", LidCorners::wall}, {"lid", LidCorners::lid}},
+                           {{"wall", LidCorners::wall}, {"lid", LidCorners::lid}, {"half", LidCorners::half}},
                            member(&C::cavity, &C::Cavity::lid_corners)),
 
       real_key("geometry.dx", Interval::above(0), geometry(&G::dx)),

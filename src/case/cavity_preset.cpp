@@ -16,7 +16,8 @@ void apply_cavity_preset(CaseConfig& config, const KeyOrigins& origins) {
   geometry.lower.shape.y_of_x = [](double) { return 0.0; };
   geometry.upper.shape.y_of_x = [side](double) { return side; };
   geometry.upper.u = cavity.lid_velocity;
-  geometry.ends_own_corners = cavity.lid_corners == LidCorners::wall;
+  geometry.ends_own_corners = cavity.lid_corners != LidCorners::lid;
+  geometry.mean_corner_velocity = cavity.lid_corners == LidCorners::half;
 
   if (!origins.has("reference.velocity")) config.reference.velocity = std::abs(cavity.lid_velocity);
   if (!origins.has("reference.length")) config.reference.length = side;

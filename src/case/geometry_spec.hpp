@@ -84,6 +84,11 @@ struct ChannelGeometry {
   // at rest with the side walls), else to the lower or upper wall. Corners
   // with an inlet or outlet always belong to the wall.
   bool ends_own_corners = true;
+  // With this, such a corner particle (an end that is a wall meeting the
+  // lower or upper wall) moves with the mean of the two walls' velocities,
+  // whoever owns it: the cavity's lid_corners = "half", the usual
+  // finite-difference value at the singular lid corner.
+  bool mean_corner_velocity = false;
   // Fluid lattice nodes closer than this * dx to a wall or body are dropped.
   double wall_clearance = 0.5;
 };

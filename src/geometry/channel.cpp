@@ -511,6 +511,13 @@ ParticleSet make_channel(const ChannelGeometry& g) {
         nd.kind = ParticleKind::boundary;
         nd.u = owners[static_cast<std::size_t>(owner)].u;
         nd.v = owners[static_cast<std::size_t>(owner)].v;
+        const bool wall_end = (oa.end != nullptr && oa.end->kind == EndKind::wall) ||
+                              (owners[static_cast<std::size_t>(b.owner)].end != nullptr &&
+                               owners[static_cast<std::size_t>(b.owner)].end->kind == EndKind::wall);
+        if (g.mean_corner_velocity && a.owner != b.owner && wall_end) {
+          nd.u = 0.5 * (oa.u + owners[static_cast<std::size_t>(b.owner)].u);
+          nd.v = 0.5 * (oa.v + owners[static_cast<std::size_t>(b.owner)].v);
+        }
         nodes.push_back(nd);
         const int id = static_cast<int>(nodes.size() - 1);
         const double angle = std::acos(std::clamp(dot(na, nb), -1.0, 1.0));

@@ -95,14 +95,16 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
           if (r2 >= support * support) continue;
           const QuarticKernel kernel = uniform ? uniform_kernel : QuarticKernel(hab);
           const double r = std::sqrt(r2);
-          const double dwdr = kernel.derivative(r);
+          // Coincident particles (r = 0; moving particles can meet): dW/dr(0) = 0, so
+          // grad W = 0, not 0/0.
+          const double dwdr_over_r = r > 0 ? kernel.derivative(r) / r : 0.0;
           pairs.neighbour.push_back(b);
           pairs.r.push_back(r);
           pairs.rx.push_back(rx);
           pairs.ry.push_back(ry);
           pairs.w.push_back(kernel.value(r));
-          pairs.gx.push_back(dwdr * rx / r);
-          pairs.gy.push_back(dwdr * ry / r);
+          pairs.gx.push_back(dwdr_over_r * rx);
+          pairs.gy.push_back(dwdr_over_r * ry);
           pairs.h.push_back(hab);
         }
       }

@@ -20,8 +20,7 @@ using Clock = std::chrono::steady_clock;
 
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
     : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
-      rho_(config.fluid.rho),
-      shift_(config.solver.particle_shifting) {
+      rho_(config.fluid.rho) {
   dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
   finish_setup();
@@ -104,36 +103,8 @@ StepResult LisphSolver::step() {
     particles_.x[b] = wrap_periodic(ps, x_n[a] + 0.5 * dt_ * (u[e] + u_new[e]));
     particles_.y[b] = y_n[a] + 0.5 * dt_ * (v[e] + v_new[e]);
   }
-  // 5b. Particle shifting (Xu, Stansby & Laurence 2009), with the pairs at x*:
-  //   dr_a = C alpha sum_b (rbar_a / r_ab)^2 n_ab,  alpha = U_max dt,  n_ab = x_ab / r_ab,
-  // rbar_a the mean distance to a's neighbours (walls and dummies included, so
-  // particles are also kept off the walls); the velocity is carried to the new
-  // position by u_a += dr_a . grad u_a (D: the difference gradient at x*).
-  if (shift_ > 0) {
-    const double alpha = shift_ * result.max_speed * dt_;
-    const Eigen::VectorXd dudx = op.divergence.x * u_new, dudy = op.divergence.y * u_new;
-    const Eigen::VectorXd dvdx = op.divergence.x * v_new, dvdy = op.divergence.y * v_new;
-    const auto& pr = op.pairs;
-    for (std::size_t a = 0; a < ps.size(); ++a) {
-      if (ps.kind[a] != ParticleKind::fluid || pr.offset[a + 1] == pr.offset[a]) continue;
-      double rbar = 0;
-      for (std::size_t k = pr.offset[a]; k < pr.offset[a + 1]; ++k) rbar += pr.r[k];
-      rbar /= static_cast<double>(pr.offset[a + 1] - pr.offset[a]);
-      double sx = 0, sy = 0;
-      for (std::size_t k = pr.offset[a]; k < pr.offset[a + 1]; ++k) {
-        const double f = rbar * rbar / (pr.r[k] * pr.r[k] * pr.r[k]);
-        sx += f * pr.rx[k];
-        sy += f * pr.ry[k];
-      }
-      const double dx = alpha * sx, dy = alpha * sy;
-      const auto e = static_cast<Eigen::Index>(a);
-      const auto b = static_cast<std::size_t>(active.index[a]);
-      particles_.x[b] = wrap_periodic(ps, particles_.x[b] + dx);
-      particles_.y[b] += dy;
-      u_new[e] += dx * dudx[e] + dy * dudy[e];
-      v_new[e] += dx * dvdx[e] + dy * dvdy[e];
-    }
-  }
+  // 5b. Particle shifting (moving_particles.hpp), with the pairs at x*.
+  shift_particles(ps, op.pairs, active, config_.solver.particle_shifting, result.max_speed, dt_, u_new, v_new, particles_);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);

@@ -70,7 +70,7 @@ class LisphSolver final : public LagrangianSolver {
   double rms_divergence() const { return rms_divergence_; }  // the same, root mean square over fluid particles
 
  private:
-  double rho_, shift_;
+  double rho_;
   double poisson_setup_seconds_ = 0, max_divergence_ = 0, rms_divergence_ = 0;
   std::size_t unknowns_ = 0;
   bool singular_ = false;

@@ -45,6 +45,18 @@ double wrap_periodic(const ParticleSet& particles, double x);
 std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in_domain,
                                     std::vector<bool>& inactive, FlowState& state, ParticleLoss& loss);
 
+// Particle shifting (Xu, Stansby & Laurence 2009), both Lagrangian methods'
+// remedy for particles that bunch in lines and open voids along streamlines:
+//   dr_a = C alpha sum_b (rbar_a / r_ab)^2 x_ab / r_ab,  alpha = U_max dt,
+// rbar_a the mean distance to a's neighbours (walls and dummies included, so
+// particles are also kept off the walls), over the pairs of `ps` (the active
+// set, at the positions the pairs were found). Each fluid particle of `ps`
+// moves by dr_a in `all` (active.index), and its velocity is carried there:
+//   u_a += dr_a . grad u_a,  grad u_a = sum_b V_b (u_b - u_a) grad_a W_ab
+// (the difference gradient, Xu et al.'s Taylor correction); u, v are over `ps`.
+void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, double coefficient,
+                     double max_speed, double dt, Eigen::VectorXd& u, Eigen::VectorXd& v, ParticleSet& all);
+
 // Fluid particles with a wall particle closer than `distance` (from the pairs).
 std::size_t count_near_wall(const ParticleSet& particles, const NeighbourPairs& pairs, double distance);
 
