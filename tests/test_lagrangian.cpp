@@ -16,6 +16,7 @@
 #include "operators/mls_interpolation.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/lisph_solver.hpp"
+#include "solver/moving_particles.hpp"
 #include "solver/wcsph_solver.hpp"
 
 namespace eisph {
@@ -265,6 +266,44 @@ TEST(LagrangianCavityLong, WcsphRunsPastTheFormerBlowUpLosesNoParticleAndFollows
   EXPECT_LT(r.max_speed, 2.0);
   EXPECT_LT(r.max_density, 0.25);
   EXPECT_LT(r.centreline_diff, 0.25);
+}
+
+}  // namespace
+}  // namespace eisph
+
+namespace eisph {
+namespace {
+
+// A fluid particle found outside the fluid region is taken out (inactive,
+// u = v = p = 0), counted, and its place and the time are recorded for the
+// log; one inside is left alone.
+TEST(MovingParticles, ALostParticleIsCountedAndWhereItWasFoundIsRecorded) {
+  ParticleSet all;
+  all.dx = 0.1;
+  all.add(0.5, 0.5, 0.01, ParticleKind::fluid);
+  all.add(0.5, 1.2, 0.01, ParticleKind::fluid);   // through the lid
+  all.add(0.5, 1.0, 0.01, ParticleKind::boundary);
+  std::vector<bool> inactive(all.size(), false);
+  FlowState state;
+  state.u = Eigen::VectorXd::Constant(3, 1.0);
+  state.v = state.u;
+  state.p = state.u;
+  state.time = 2.5;
+  ParticleLoss loss;
+  EXPECT_TRUE(std::isnan(loss.last_lost_x));
+  const auto in_unit_square = [](double x, double y) { return x >= 0 && x <= 1 && y >= 0 && y <= 1; };
+  EXPECT_EQ(take_out_lost_particles(all, in_unit_square, inactive, state, loss), 1u);
+  EXPECT_EQ(loss.crossed_wall, 1u);
+  EXPECT_EQ(inactive, (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(state.u[1], 0.0);
+  EXPECT_EQ(state.p[1], 0.0);
+  EXPECT_EQ(state.u[0], 1.0);
+  EXPECT_DOUBLE_EQ(loss.last_lost_x, 0.5);
+  EXPECT_DOUBLE_EQ(loss.last_lost_y, 1.2);
+  EXPECT_DOUBLE_EQ(loss.last_lost_time, 2.5);
+  // Already inactive: not counted again.
+  EXPECT_EQ(take_out_lost_particles(all, in_unit_square, inactive, state, loss), 0u);
+  EXPECT_EQ(loss.crossed_wall, 1u);
 }
 
 }  // namespace

@@ -2,22 +2,28 @@
 """The three methods on the same case file (issue 4; the paper's Figs. 6-9).
 
 Runs cases/cavity/re1000_n60.toml (Re = 1000, 60 x 60) with solver.method =
-eisph, lisph and wcsph to the same simulated time T (--time, default 2 s),
-all with the lid corners moving with the lid (cavity.lid_corners = "lid":
-with resting lid corners LISPH throws the particles under the lid out of
-the corner, see README), and compares the centreline profiles of the
-Lagrangian runs with EISPH's at that time:
+eisph, lisph and wcsph to the same simulated time T (--time, default 72 s,
+when EISPH with the same corners is steady), with the lid corner particles
+as --corners says (cavity.lid_corners; default "half": they move at U/2).
+LISPH needs that: with the lid corners at rest (the shipped case file) it
+throws particles out through the lid next to the corners by t ~ 0.3 s,
+whatever the step, the shifting coefficient or the dummy rule (README).
+"eisph-rest" adds EISPH with the corners at rest, the shipped default.
 
-    relative l2 of u(0.5, y), v(x, 0.5) and p(x, 0.5) - p(0.5, 0.5) against eisph
+  --against references (default): the relative l2 of u(0.5, y), v(x, 0.5)
+      against Ghia et al. (1982) and, with p(x, 0.5) - p(0.5, 0.5), against
+      the fine FV solution, the paper's own (steady) comparison; its l2 of p
+      is 0.077 for EISPH and 0.564 for LISPH.
+  --against eisph: the Lagrangian profiles against EISPH's at the same
+      time T, for short (transient) comparisons, e.g. --time 2 --corners lid.
 
-with the particles lost, the wall guard's pushes, steps, wall time and the
-cost per step. T is far from the steady state (about 70 s at Re = 1000):
-the steady comparison against Ghia and the FV reference that the paper makes
-(its p l2 0.077 for EISPH, 0.564 for LISPH) costs about an hour of LISPH and
-several hours of WCSPH on two cores, and has not been run. Writes
-<out>/methods_errors_t<T>.{csv,md} and <out>/methods_t<T>.png.
+A run that blew up (wcsph at Re = 1000, README) is listed with the time it
+reached and no errors. Also the particles lost, the wall guard's pushes,
+steps, wall time and the cost per step. Writes
+<out>/methods_errors_<corners>_t<T>.{csv,md} and <out>/methods_<corners>_t<T>.png
+(against eisph: methods_errors_t<T>, methods_t<T> for the lid corners, as before).
 
-Run with Debian's interpreter:  /usr/bin/python3 validation/methods.py [--run] [--time T]
+Run with Debian's interpreter:  /usr/bin/python3 validation/methods.py [--run] [--time T] [--corners C]
 """
 
 import argparse
@@ -34,69 +40,127 @@ import cavity  # noqa: E402
 
 CASE_FILE = "cavity/re1000_n60.toml"
 METHODS = {"eisph": (), "lisph": ("solver.method=lisph", "time.courant=1"),
-           "wcsph": ("solver.method=wcsph", "time.courant=0.2")}  # 0.5 (the wcsph default) blew up at t = 0.17 s here
+           "wcsph": ("solver.method=wcsph", "time.courant=0.5"),   # wcsph_default_courant
+           "eisph-rest": ("cavity.lid_corners=wall",)}               # the shipped case: corners at rest
+DEFAULT_METHODS = ("eisph", "lisph", "wcsph")
 PAPER_P = {"eisph": 0.077, "lisph": 0.564}   # the paper's steady l2 of p at Re = 1000 (issue 4)
+PAPER_UV = {"eisph": cavity.PAPER_L2["re1000_n60"]}  # the paper's l2 of u, v against Ghia, EISPH N = 60
 STYLE = {"eisph": dict(color="k", ls="-", lw=1.4), "lisph": dict(color="tab:red", ls="--", lw=1.3),
-         "wcsph": dict(color="tab:blue", ls=":", lw=1.6)}
+         "wcsph": dict(color="tab:blue", ls=":", lw=1.6), "eisph-rest": dict(color="tab:green", ls="-.", lw=1.2)}
 
 
-def case_name(method, t):
-    return f"re1000_n60_{method}_t{t:g}"
+def case_name(method, corners, t):
+    """The run directory's name (the lid-corner runs keep their first names)."""
+    tag = "eisph_rest" if method == "eisph-rest" else method
+    return f"re1000_n60_{tag}_t{t:g}" if corners == "lid" else f"re1000_n60_{tag}_{corners}_t{t:g}"
+
+
+def obtain(args, method):
+    """(summary, profiles or None) of one method's run; profiles None if it did not reach T."""
+    sets = (f"cavity.lid_corners={args.corners}", f"time.end={args.time:g}", f"output.snapshot_interval={args.time:g}")
+    if not method.startswith("eisph"):
+        sets += ("time.steady_tolerance=0",)  # moving particles never meet 1e-5: run to T
+    name = case_name(method, args.corners, args.time)
+    run_dir, failed = common.obtain_run(args, name, common.REPO_ROOT / "cases" / CASE_FILE, sets + METHODS[method])
+    run_dir = run_dir or common.Path(args.out) / name
+    if not (run_dir / "summary.json").is_file():
+        return None, None, failed
+    s = common.read_summary(run_dir)
+    reached = s.get("steady") or abs(s.get("simulated_time", 0) - args.time) < 1e-6 * args.time + 1e-9
+    # A run that stopped early (blew up) is not compared: its profiles are of another time.
+    return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") != "diverged"
+
+
+def bookkeeping(s):
+    lost = s.get("particles_lost", {})
+    return [common.fmt(lost.get("crossed_wall", 0)), common.fmt(lost.get("pushed_off_wall", 0)), common.fmt(s.get("steps")),
+            common.fmt(1e3 * s.get("seconds_per_step", float("nan")), ".1f"), common.fmt(s.get("wall_seconds"), ".1f")]
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, METHODS)
-    parser.add_argument("--time", type=float, default=2.0, help="simulated time T of the comparison (s)")
+    common.add_common_arguments(parser, DEFAULT_METHODS)
+    parser.add_argument("--time", type=float, default=72.0, help="simulated time T of the comparison (s)")
+    parser.add_argument("--corners", choices=("half", "lid", "wall"), default="half",
+                        help="cavity.lid_corners of the runs (default: half)")
+    parser.add_argument("--against", choices=("references", "eisph"), default="references",
+                        help="compare with Ghia and the FV solution (default), or with EISPH at the same time")
     args = parser.parse_args(argv)
     methods = common.parse_cases(parser, args.cases, METHODS)
-    sets = ("cavity.lid_corners=lid", f"time.end={args.time:g}", f"output.snapshot_interval={args.time:g}")
     runs, failed = {}, False
     for m in methods:
-        name = case_name(m, args.time)
-        run_dir, run_failed = common.obtain_run(args, name, common.REPO_ROOT / "cases" / CASE_FILE, METHODS[m] + sets)
+        s, profiles, run_failed = obtain(args, m)
         failed |= run_failed
-        if run_dir is None:
-            continue
-        runs[m] = dict(summary=common.read_summary(run_dir), profiles=cavity.read_run(run_dir))
-    if "eisph" not in runs:
-        print("error: the eisph run is needed as the reference", file=sys.stderr)
-        return 1
+        if s is not None:
+            runs[m] = dict(summary=s, profiles=profiles)
 
-    ref = runs["eisph"]["profiles"]
-    columns = ["method", "status", "t (s)", "l2 u vs eisph", "l2 v vs eisph", "l2 p vs eisph", "paper p (steady, vs fine ref.)",
-               "lost", "pushed off wall", "steps", "ms/step", "wall s"]
-    rows = []
-    for m, r in runs.items():
-        s, p = r["summary"], r["profiles"]
-        reached = abs(s.get("simulated_time", 0) - args.time) < 1e-6 * args.time + 1e-9
-        # A run that stopped early (blew up) is not compared: its profiles are of another time.
-        e = {q: common.l2_relative(*p[q], *ref[q]) for q in ("u", "v", "p")} if m != "eisph" and reached else {}
-        lost = s.get("particles_lost", {})
-        rows.append([m, str(s.get("status", "?")), common.fmt(s.get("simulated_time"), ".2f"), common.fmt(e.get("u"), ".4f"),
-                     common.fmt(e.get("v"), ".4f"), common.fmt(e.get("p"), ".4f"), common.fmt(PAPER_P.get(m)),
-                     common.fmt(lost.get("crossed_wall", 0)), common.fmt(lost.get("pushed_off_wall", 0)),
-                     common.fmt(s.get("steps")), common.fmt(1e3 * s.get("seconds_per_step", float("nan")), ".1f"),
-                     common.fmt(s.get("wall_seconds"), ".1f")])
-    title = f"Cavity Re = 1000, 60 x 60, lid corners moving: the Lagrangian methods against EISPH at t = {args.time:g} s"
-    notes = ["l2 against the EISPH profiles at the same time (not a steady state; see the script's docstring).",
-             "paper p: the paper's steady l2 of p (its EISPH and LISPH), for reference only: not comparable with "
-             "a transient difference."]
+    corners = {"half": "lid corners at U/2", "lid": "lid corners moving", "wall": "lid corners at rest"}[args.corners]
+    if args.against == "eisph":
+        if runs.get("eisph", {}).get("profiles") is None:
+            print("error: the eisph run is needed as the reference", file=sys.stderr)
+            return 1
+        ref = runs["eisph"]["profiles"]
+        columns = ["method", "status", "t (s)", "l2 u vs eisph", "l2 v vs eisph", "l2 p vs eisph",
+                   "paper p (steady, vs fine ref.)", "lost", "pushed off wall", "steps", "ms/step", "wall s"]
+        rows = []
+        for m, r in runs.items():
+            s, p = r["summary"], r["profiles"]
+            e = {q: common.l2_relative(*p[q], *ref[q]) for q in ("u", "v", "p")} if m != "eisph" and p else {}
+            rows.append([m, str(s.get("status", "?")), common.fmt(s.get("simulated_time"), ".2f"),
+                         common.fmt(e.get("u"), ".4f"), common.fmt(e.get("v"), ".4f"), common.fmt(e.get("p"), ".4f"),
+                         common.fmt(PAPER_P.get(m))] + bookkeeping(s))
+        title = f"Cavity Re = 1000, 60 x 60, {corners}: the Lagrangian methods against EISPH at t = {args.time:g} s"
+        notes = ["l2 against the EISPH profiles at the same time (not a steady state).",
+                 "paper p: the paper's steady l2 of p (its EISPH and LISPH), for reference only: not comparable with "
+                 "a transient difference."]
+        stem = f"methods_errors_t{args.time:g}" if args.corners == "lid" else f"methods_errors_{args.corners}_t{args.time:g}"
+    else:
+        ref = cavity.load_references()[1000]
+        columns = ["method", "lid corners", "status", "t (s)", "l2 u Ghia", "l2 v Ghia", "paper u, v", "l2 u FV", "l2 v FV",
+                   "l2 p FV", "paper p", "lost", "pushed off wall", "steps", "ms/step", "wall s"]
+        rows = []
+        for m, r in runs.items():
+            s, p = r["summary"], r["profiles"]
+            e = cavity.errors(p, ref) if p else {}
+            paper_uv = PAPER_UV.get(m.split("-")[0])
+            status = str(s.get("status", "?"))
+            rows.append([m, "rest" if m == "eisph-rest" else args.corners, status,
+                         common.fmt(s.get("simulated_time"), ".2f"), common.fmt(e.get("ghia_u"), ".4f"),
+                         common.fmt(e.get("ghia_v"), ".4f"),
+                         f"{paper_uv[0]:.3f}, {paper_uv[1]:.3f}" if paper_uv else "-",
+                         common.fmt(e.get("fv_u"), ".4f"), common.fmt(e.get("fv_v"), ".4f"),
+                         common.fmt(e.get("fv_p"), ".4f"), common.fmt(PAPER_P.get(m.split("-")[0]))] + bookkeeping(s))
+        title = f"Cavity Re = 1000, 60 x 60, {corners}: the three methods at t = {args.time:g} s against Ghia and the FV solution"
+        notes = ["l2 u, v Ghia: against Ghia, Ghia & Shin (1982); l2 u, v, p FV: against the 256 x 256 FV solution "
+                 "(p: p(x, 0.5) - p(0.5, 0.5)).",
+                 "paper: the paper's l2 (u, v against Ghia, EISPH N = 60; p against its fine reference, EISPH and "
+                 "LISPH); its lid-corner treatment is not stated.",
+                 "eisph stops at its steady state (tolerance 1e-5) if that comes before T; the Lagrangian runs go to T.",
+                 "status 'diverged': the run blew up before T; no errors are given (see README for what was tried)."]
+        stem = f"methods_errors_{args.corners}_t{args.time:g}"
     print(f"\n{title}\n\n{common.format_table(columns, rows)}\n\n" + "\n".join(notes))
     out = args.out
-    written = list(common.write_table(out / f"methods_errors_t{args.time:g}", columns, rows, title=f"# {title}", notes=notes))
+    written = list(common.write_table(out / stem, columns, rows, title=f"# {title}", notes=notes))
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    if args.against == "references":
+        for ax, q in zip(axes, ("u", "v")):
+            ax.plot(*ref[f"ghia_{q}"], "ko", ms=4, mfc="none", label="Ghia et al. (1982)")
+        for ax, q in zip(axes, ("u", "v", "p")):
+            ax.plot(*ref[f"fv_{q}"], color="0.5", lw=0.8, label="FV 256 x 256")
     for m, r in runs.items():
+        if r["profiles"] is None:
+            continue
         for ax, q in zip(axes, ("u", "v", "p")):
             ax.plot(*r["profiles"][q], **STYLE[m], label=m)
     for ax, q, lab in zip(axes, ("u", "v", "p"), ("u(0.5, y) against y", "v(x, 0.5) against x",
                                                    "p(x, 0.5) - p(0.5, 0.5) against x")):
         ax.set_title(lab)
         ax.grid(alpha=0.3)
-        ax.legend()
+        ax.legend(fontsize=8)
     fig.suptitle(title, fontsize=10)
-    written.append(common.save_figure(fig, out / f"methods_t{args.time:g}.png"))
+    figure = stem.replace("methods_errors", "methods")
+    written.append(common.save_figure(fig, out / f"{figure}.png"))
     print("\nwrote " + "\n      ".join(str(p) for p in written))
     return 1 if failed else 0
 
