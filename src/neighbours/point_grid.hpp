@@ -43,30 +43,32 @@ class PointGrid {
 
   template <class F>
   void for_each_near(double x, double y, F&& f) const {
-    const std::int64_t cx = column(x), cy = row(y);
-    for (std::int64_t ix = cx - 1; ix <= cx + 1; ++ix)
-      for (std::int64_t iy = cy - 1; iy <= cy + 1; ++iy) {
-        const auto it = cells_.find(key(ix, iy));
-        if (it == cells_.end()) continue;
-        for (const std::size_t i : it->second) f(i);
-      }
+    visit(x, y, [&](std::size_t i) {
+      f(i);
+      return false;
+    });
   }
 
   // True if pred(i) holds for a point i visited by for_each_near(x, y).
   template <class Pred>
   bool any_near(double x, double y, Pred&& pred) const {
+    return visit(x, y, pred);
+  }
+
+ private:
+  // Calls stop(i) for the points of the 3 x 3 cells around (x, y) until it returns true; returns whether it did.
+  template <class Stop>
+  bool visit(double x, double y, Stop&& stop) const {
     const std::int64_t cx = column(x), cy = row(y);
     for (std::int64_t ix = cx - 1; ix <= cx + 1; ++ix)
       for (std::int64_t iy = cy - 1; iy <= cy + 1; ++iy) {
         const auto it = cells_.find(key(ix, iy));
         if (it == cells_.end()) continue;
         for (const std::size_t i : it->second)
-          if (pred(i)) return true;
+          if (stop(i)) return true;
       }
     return false;
   }
-
- private:
   std::int64_t column(double x) const { return static_cast<std::int64_t>(std::floor((x - x0_) / cell_x_)); }
   std::int64_t row(double y) const { return static_cast<std::int64_t>(std::floor(y / cell_y_)); }
   std::uint64_t key(std::int64_t ix, std::int64_t iy) const {
