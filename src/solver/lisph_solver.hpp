@@ -38,9 +38,15 @@
 // 0.035 U at t = 2 (C_t = 0.2) (tests/test_lagrangian.cpp); the wall guard
 // acted 4673 times in 2083 steps at C_t = 0.2, never at C_t = 1.
 // Still unstable: the 60 x 60 cavity at Re = 1000, C_t = 1, with the lid
-// corners at rest (the case file's choice): particles lost from t ~ 0.3 s
-// near the lid corners (README); with cavity.lid_corners = "lid" none lost
-// to t = 1.48 s.
+// corners at rest (the case file's choice): from t ~ 0.3 s particles next to
+// the top-left corner, sucked into it by its low pressure, move into the side
+// wall at ~0.7 U and bunch (0.35 dx apart); a velocity spike (2-5 U) throws
+// them out through the lid, 1.6-2.5 dx above it, beyond the wall guard's
+// reach (2 spacings). Not cured by: C_t = 0.5, the copy dummy rule, shifting
+// C = 0.1 (397 lost by t = 0.32 s) or a shifting step capped at 0.05-0.1 dx,
+// a wall guard that reflects instead of placing at c s (1,330 lost by t =
+// 0.85 s). Cured enough by cavity.lid_corners = "half" (corner particles at
+// U/2): 13 lost, all by t = 18.2 s, none after, to t = 72 s (README).
 // The position update (steps 0 and 5) is the predictor-corrector of
 // Cummins & Rudman's algorithm as Lee et al. (2008) use it, cited from memory:
 // to be checked against the papers' text, which was not at hand.

@@ -55,6 +55,22 @@
 // lid near its right corner) at the same simulated time t = 0.13, so at 0.5
 // the losses are not a time-step effect and the step is twice 0.25's.
 // Fluid particles outside the fluid region are taken out as in lisph.
+//
+// Not stable on the 60 x 60 cavity (measured; cause not found). Re = 1000
+// (cases/cavity/re1000_n60.toml), C_t = 0.5: blew up at t = 0.62 s with the
+// lid corners at rest, 0.45 s with lid_corners = "half" (at the top-right
+// corner: particles 0.2 dx apart, p ~ 3000 rho U^2); C_t = 1: 0.24 s. Tried
+// with "half", C_t = 0.5, none curing it (blow-up time): particle shifting
+// C = 0.04 as in lisph (2.26 s, in the interior at (0.16, 0.87)) and, each
+// with that shifting: alpha = 0.2 (0.48 s), c = 20 U (1.0 s), a background
+// pressure of 1 or 5 rho U^2 in the momentum equation (1.58, 2.65 s), the
+// walls' pressure as the kernel-weighted mean of their fluid neighbours'
+// (Adami et al. 2012; 2.48 s, and 0.45 s without shifting), and that with a
+// wall guard reflecting particles in the clearance line (2.54 s). Re = 100
+// (re100_n60.toml): 1.46 s at the file's C_t = 0.2, 0.85 s at 0.5, 2.26 s
+// with the reflecting guard alone. None of these is kept: on the 20 x 20
+// cavity shifting raised max |rho/rho0 - 1| from 0.18 to 0.28 and the
+// reflecting guard to 0.38, and neither stabilised the 60 x 60 runs.
 #pragma once
 
 #include "solver/lagrangian_solver.hpp"
