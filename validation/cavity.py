@@ -21,7 +21,6 @@ The cases:
 Run with Debian's interpreter:  /usr/bin/python3 validation/cavity.py [--run]
 """
 
-import argparse
 import sys
 
 import numpy as np
@@ -135,16 +134,9 @@ def plot_velocity(out, re, q, ref, results, group, suffix):
     ax.plot(*ref[f"ghia_{q}"], "o", mfc="none", mec="k", ms=6, label="Ghia et al. (1982)")
     if ref[f"ghia_{q}_excluded"][0].size:
         ax.plot(*ref[f"ghia_{q}_excluded"], "x", color="0.4", ms=6, label="Ghia, misprint (not scored)")
-    ax.set_xlabel(s)
-    ax.set_ylabel("u(0.5, y)" if q == "u" else "v(x, 0.5)")
-    ax.set_title(f"Lid-driven cavity, Re = {re}: {q} on the {'vertical' if q == 'u' else 'horizontal'} centreline")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    path = out / f"cavity_re{re}_{q}{suffix}.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-    return path
+    return common.save_plot(fig, ax, out / f"cavity_re{re}_{q}{suffix}.png", s, "u(0.5, y)" if q == "u" else "v(x, 0.5)",
+                            f"Lid-driven cavity, Re = {re}: {q} on the "
+                            f"{'vertical' if q == 'u' else 'horizontal'} centreline", legend=True)
 
 
 def plot_pressure(out, refs, results, group, suffix):
@@ -160,16 +152,9 @@ def plot_pressure(out, refs, results, group, suffix):
             colour = colours[re] if not suffix else style["color"]
             ax.plot(*results[case]["profiles"]["p"], color=colour, ls=style["ls"], lw=1.3,
                     label=f"eisph Re = {re}, {CASES[case][1]}")
-    ax.set_xlabel("x")
-    ax.set_ylabel(r"$(p(x, 0.5) - p(0.5, 0.5)) / \rho U^2$")
-    ax.set_title("Lid-driven cavity: pressure on the horizontal centreline")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    path = out / f"cavity_p_centerline{suffix}.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-    return path
+    return common.save_plot(fig, ax, out / f"cavity_p_centerline{suffix}.png", "x",
+                            r"$(p(x, 0.5) - p(0.5, 0.5)) / \rho U^2$",
+                            "Lid-driven cavity: pressure on the horizontal centreline")
 
 
 # The figures: one set per group of cases compared with each other.
@@ -180,45 +165,26 @@ GROUPS = {"": UNIFORM, "_nonuniform": NONUNIFORM}  # figure-name suffix -> cases
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, CASES)
-    args = parser.parse_args(argv)
-    cases = common.parse_cases(parser, args.cases, CASES)
+    args, cases = common.parse_arguments(__doc__, CASES, argv)
     refs = load_references()
 
-    results, failed = {}, False
-    for case in cases:
-        re, _, file, case_sets = CASES[case]
-        run_dir, run_failed = common.obtain_run(args, case, common.REPO_ROOT / "cases" / "cavity" / file, case_sets)
-        failed |= run_failed
-        if run_dir is None:
-            continue
-        try:
-            summary = common.read_summary(run_dir)
-            profiles = read_run(run_dir)
-        except (OSError, ValueError, KeyError) as e:
-            print(f"skip {case}: cannot read results in {run_dir}: {e}", file=sys.stderr)
-            continue
-        results[case] = dict(summary=summary, profiles=profiles, errors=errors(profiles, refs[re]))
+    case_files = {case: (f"cavity/{file}", case_sets) for case, (_, _, file, case_sets) in CASES.items()}
+    runs, failed = common.collect_runs(args, cases, case_files, read_run)
+    results = {case: dict(summary=summary, profiles=profiles, errors=errors(profiles, refs[CASES[case][0]]))
+               for case, (summary, profiles) in runs.items()}
 
     if not results:
-        print("error: no cavity case could be evaluated", file=sys.stderr)
-        return 1
+        return common.no_results("cavity")
 
     columns, rows = table(results)
     title = "Lid-driven cavity: relative l2 errors of the centreline profiles"
-    print(f"\n{title}\n")
-    print(common.format_table(columns, rows))
     notes = ["paper u, paper v: the paper's (Eulerian ISPH) l2 against Ghia; '-' where it gives none.", PAPER_NOTE,
              "lost: fluid particles that crossed a wall (Lagrangian methods). t end: the simulated time reached; "
              "steady: whether the steady tolerance was met before the case's end time."]
     notes += [f"Ghia {q} at Re = {re}, x = {', '.join(map(str, st))}: misprinted in the paper "
               "(ghia1982/README.md), left out." for (q, re), st in GHIA_EXCLUDED.items()]
-    print("\n" + "\n".join(notes))
-
     out = args.out
-    written = list(common.write_table(out / "cavity_errors", columns, rows, title=f"# {title}", notes=notes))
+    written = common.report_table(out / "cavity_errors", title, columns, rows, notes)
     for suffix, group in GROUPS.items():
         have = [c for c in group if c in results]
         if len(have) < (1 if not suffix else 2):
@@ -228,8 +194,7 @@ def main(argv=None):
             if of_re:
                 written += [plot_velocity(out, re, q, refs[re], results, of_re, suffix) for q in ("u", "v")]
         written.append(plot_pressure(out, refs, results, have, suffix))
-    print("\nwrote " + "\n      ".join(str(p) for p in written))
-    return 1 if failed else 0
+    return common.report_written(written, failed)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@ tables.  Each validation script (cavity.py, couette.py, duct.py, cylinder.py,
 step.py) builds on these.
 """
 
+import argparse
 import csv
 import json
 import os
@@ -317,6 +318,20 @@ def parse_cases(parser, text, known):
     return names
 
 
+def parse_arguments(doc, known, argv=None):
+    """A validation script's command line: (args, the selected case names).
+
+    The parser is described by the first paragraph of the script's docstring
+    `doc` and takes the options of add_common_arguments, with the cases of
+    `known` (a name -> case table) as the default and the names --cases may use.
+    """
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_common_arguments(parser, known)
+    args = parser.parse_args(argv)
+    return args, parse_cases(parser, args.cases, known)
+
+
 def run_eisph(eisph, case_file, out_dir, sets=()):
     """Run `eisph run CASE --out DIR [--set K=V ...]`, streaming its output.
 
@@ -440,6 +455,29 @@ def write_table(path_stem, columns, rows, title="", notes=()):
     return csv_path, md_path
 
 
+def report_table(path_stem, title, columns, rows, notes):
+    """Print a result table (title, table, notes) and write it as <stem>.csv and <stem>.md.
+
+    The Markdown file gets "# title" as its heading.  Returns the two paths as a list.
+    """
+    print(f"\n{title}\n")
+    print(format_table(columns, rows))
+    print("\n" + "\n".join(notes))
+    return list(write_table(path_stem, columns, rows, title=f"# {title}", notes=notes))
+
+
+def no_results(what):
+    """Report that no case of `what` (e.g. "duct") could be evaluated; returns the exit status 1."""
+    print(f"error: no {what} case could be evaluated", file=sys.stderr)
+    return 1
+
+
+def report_written(written, failed):
+    """Print the files a script wrote, one a line; returns its exit status (1 if a run failed)."""
+    print("\nwrote " + "\n      ".join(str(p) for p in written))
+    return 1 if failed else 0
+
+
 def save_figure(fig, path):
     """tight_layout, save as PNG at 150 dpi, close; returns the path."""
     fig.tight_layout()
@@ -447,3 +485,37 @@ def save_figure(fig, path):
     import matplotlib.pyplot as plt
     plt.close(fig)
     return path
+
+
+def save_plot(fig, ax, path, xlabel, ylabel, title, legend=8):
+    """Label a one-axes plot (x, y, title, a light grid, the legend), then save_figure.
+
+    legend is the legend's font size, True for the default size, or None for no legend.
+    """
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    if legend is True:
+        ax.legend()
+    elif legend is not None:
+        ax.legend(fontsize=legend)
+    return save_figure(fig, path)
+
+
+def contour_plot(path, snap, field, dx, solid, label, figsize, title, outline, draw=None):
+    """A figure of contour_field of one snapshot field (31 levels, jet), saved to `path`.
+
+    outline is (x, y) of the walls' line drawn over it in black; draw(ax), if
+    given, adds to the plot before the outline.  Axes in metres.
+    """
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=figsize)
+    contour_field(ax, snap, field, dx, solid=solid, levels=31, cmap="jet", label=label)
+    if draw is not None:
+        draw(ax)
+    ax.plot(*outline, color="k", lw=0.8)
+    ax.set_title(title)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    return save_figure(fig, path)

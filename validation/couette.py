@@ -14,7 +14,6 @@ l2 norm at each time.  Prints the table, writes it to
 Run with Debian's interpreter:  /usr/bin/python3 validation/couette.py [--run]
 """
 
-import argparse
 import sys
 
 import numpy as np
@@ -25,7 +24,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import common  # noqa: E402
 
-CASES = {"couette": "couette.toml"}
+# case -> (case file under cases/, the case's own --set overrides)
+CASES = {"couette": ("couette.toml", ())}
 TIMES = (0.1, 0.5, 1.0, 3.0)
 U0, GAP, NU = 0.001, 0.1, 1.0e-3  # the case's plate speed, gap and viscosity
 TERMS = 200
@@ -95,56 +95,30 @@ def plot(out, profiles):
             step = max(1, len(y) // 25)  # about 25 markers per curve
             ax.plot(u[::step] / U0, y[::step] / GAP, markers[t], mfc="none", mec=colours[t], ms=5,
                     label=f"eisph, t = {t:g} s")
-    ax.set_xlabel(r"$u / U_0$")
-    ax.set_ylabel(r"$y / d$")
-    ax.set_title("Start-up Couette flow: u across the gap (x = 0.3)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "couette_u.png")
+    return common.save_plot(fig, ax, out / "couette_u.png", r"$u / U_0$", r"$y / d$",
+                            "Start-up Couette flow: u across the gap (x = 0.3)")
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, CASES)
-    args = parser.parse_args(argv)
-    cases = common.parse_cases(parser, args.cases, CASES)
+    args, cases = common.parse_arguments(__doc__, CASES, argv)
 
-    failed, done = False, False
+    runs, failed = common.collect_runs(args, cases, CASES, read_run)
+    if not runs:
+        return common.no_results("Couette")
     out = args.out
     written = []
-    for case in cases:
-        case_file = common.REPO_ROOT / "cases" / CASES[case]
-        run_dir, run_failed = common.obtain_run(args, case, case_file)
-        failed |= run_failed
-        if run_dir is None:
-            continue
-        try:
-            summary = common.read_summary(run_dir)
-            profiles = read_run(run_dir)
-        except (OSError, ValueError, KeyError) as e:
-            print(f"skip {case}: cannot read results in {run_dir}: {e}", file=sys.stderr)
-            continue
+    for case, (summary, profiles) in runs.items():
         errs = errors(profiles)
         errs["_n"] = {t: len(y) for t, (y, _) in profiles.items()}
         columns, rows = table(summary, errs)
         title = "Start-up Couette flow: u(y) on x = 0.3 against the exact series"
-        print(f"\n{title}\n")
-        print(common.format_table(columns, rows))
         notes = [f"Exact solution: the series of cases.md summed over {TERMS} terms, at the profile's points "
                  "(walls included). l2 rel = sqrt(sum (u - u_exact)^2 / sum u_exact^2).",
                  f"Run: status {summary.get('status')}, dt = {summary.get('dt')} s, "
                  f"{summary.get('seconds_per_step', float('nan')) * 1e3:.3g} ms/step."]
-        print("\n" + "\n".join(notes))
-        written += list(common.write_table(out / "couette_errors", columns, rows, title=f"# {title}", notes=notes))
+        written += common.report_table(out / "couette_errors", title, columns, rows, notes)
         written.append(plot(out, profiles))
-        done = True
-
-    if not done:
-        print("error: no Couette case could be evaluated", file=sys.stderr)
-        return 1
-    print("\nwrote " + "\n      ".join(str(p) for p in written))
-    return 1 if failed else 0
+    return common.report_written(written, failed)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,6 @@ next to the outlet).  Prints the table, writes it to
 Run with Debian's interpreter:  /usr/bin/python3 validation/cylinder.py [--run]
 """
 
-import argparse
 import sys
 
 import numpy as np
@@ -151,12 +150,7 @@ def plot_u(out, refs, results):
         st = STYLE.get(case, {})
         ax.plot(p["u"], p["y"] / D, color=st.get("color"), ls=st.get("ls"), lw=1.2, label=f"eisph {case}")
     ax.axhspan((CENTRE[1] - RADIUS) / D, (CENTRE[1] + RADIUS) / D, color="0.85", zorder=0, label="cylinder")
-    ax.set_xlabel("u (m/s)")
-    ax.set_ylabel("y / D")
-    ax.set_title("Cylinder: u on x = 1.5 D")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "cylinder_u_x1p5D.png")
+    return common.save_plot(fig, ax, out / "cylinder_u_x1p5D.png", "u (m/s)", "y / D", "Cylinder: u on x = 1.5 D")
 
 
 def plot_surface(out, refs, results):
@@ -173,12 +167,8 @@ def plot_surface(out, refs, results):
         ax.plot(-s["theta_deg"][bot], s["p"][bot], "+", color=st.get("color"), ms=6,
                 label=f"eisph {case}, bottom (-theta)")
     ax.set_xlim(0, 180)
-    ax.set_xlabel("theta (deg, from the front stagnation point)")
-    ax.set_ylabel(r"p / $\rho$ (m$^2$/s$^2$)")
-    ax.set_title("Cylinder: surface pressure")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    return common.save_figure(fig, out / "cylinder_surface_p.png")
+    return common.save_plot(fig, ax, out / "cylinder_surface_p.png", "theta (deg, from the front stagnation point)",
+                            r"p / $\rho$ (m$^2$/s$^2$)", "Cylinder: surface pressure", legend=7)
 
 
 def plot_midheight(out, results):
@@ -213,35 +203,21 @@ def plot_cd_history(out, results):
         if len(h.get("time", [])):
             st = STYLE.get(case, {})
             ax.plot(h["time"], h["Cd"], color=st.get("color"), ls=st.get("ls"), label=f"eisph {case}")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("Cd")
-    ax.set_title("Cylinder: drag coefficient during the run")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "cylinder_cd_history.png")
+    return common.save_plot(fig, ax, out / "cylinder_cd_history.png", "t (s)", "Cd",
+                            "Cylinder: drag coefficient during the run")
 
 
 def plot_contours(out, case, res):
     snap, dx = res["snap"], res["dx"]
-    paths = []
     t = np.linspace(0, 2 * np.pi, 200)
-    for field, label in (("u", "u (m/s)"), ("p", r"p / $\rho$ (m$^2$/s$^2$)")):
-        fig, ax = plt.subplots(figsize=(11, 3.6))
-        common.contour_field(ax, snap, field, dx, solid=solid, levels=31, cmap="jet", label=label)
-        ax.plot(CENTRE[0] + RADIUS * np.cos(t), CENTRE[1] + RADIUS * np.sin(t), color="k", lw=0.8)
-        ax.set_title(f"Cylinder ({case}): {field} at t = {snap['time']:g} s")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        paths.append(common.save_figure(fig, out / f"{case}_{field}.png"))
-    return paths
+    circle = (CENTRE[0] + RADIUS * np.cos(t), CENTRE[1] + RADIUS * np.sin(t))
+    return [common.contour_plot(out / f"{case}_{field}.png", snap, field, dx, solid, label, (11, 3.6),
+                                f"Cylinder ({case}): {field} at t = {snap['time']:g} s", circle)
+            for field, label in (("u", "u (m/s)"), ("p", r"p / $\rho$ (m$^2$/s$^2$)"))]
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, CASES)
-    args = parser.parse_args(argv)
-    cases = common.parse_cases(parser, args.cases, CASES)
+    args, cases = common.parse_arguments(__doc__, CASES, argv)
     refs = load_references()
 
     runs, failed = common.collect_runs(args, cases, CASES, read_run)
@@ -249,13 +225,10 @@ def main(argv=None):
                for case, (summary, res) in runs.items()}
 
     if not results:
-        print("error: no cylinder case could be evaluated", file=sys.stderr)
-        return 1
+        return common.no_results("cylinder")
 
     columns, rows = table(results, refs)
     title = "Cylinder in a channel (Re = 10 on 5 D): against the FV solution"
-    print(f"\n{title}\n")
-    print(common.format_table(columns, rows))
     notes = ["Cd = Fx / (0.5 rho U^2 D) on the cylinder at the end of the run (summary.json); Cd err relative "
              "to the FV Cd = 25.71; Cd_p, Cd_v: pressure and viscous parts.",
              "l2 u 1.5D: relative l2 of u(y) on x = 1.5 D at the FV points in the fluid. l2 p surf: relative l2 of "
@@ -265,16 +238,13 @@ def main(argv=None):
              f"outlet particles), over {INTERIOR[0] / D:g}-{INTERIOR[1] / D:g} D and over the last "
              f"{OUTLET_CELLS} particle spacings before the outlet; a copy rule forces a zero gradient there.",
              "mass imb: (outflow - inflow) / inflow at the end of the run."]
-    print("\n" + "\n".join(notes))
-
     out = args.out
-    written = list(common.write_table(out / "cylinder_errors", columns, rows, title=f"# {title}", notes=notes))
+    written = common.report_table(out / "cylinder_errors", title, columns, rows, notes)
     written += [plot_u(out, refs, results), plot_surface(out, refs, results), plot_midheight(out, results),
                 plot_cd_history(out, results)]
     for case, r in results.items():
         written += plot_contours(out, case, r["res"])
-    print("\nwrote " + "\n      ".join(str(p) for p in written))
-    return 1 if failed else 0
+    return common.report_written(written, failed)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,6 @@ and the contour plots <out>/<case>_u.png, <case>_p.png (Figs. 15, 16).
 Run with Debian's interpreter:  /usr/bin/python3 validation/duct.py [--run]
 """
 
-import argparse
 import sys
 
 import numpy as np
@@ -159,12 +158,8 @@ def plot_centerline(out, refs, results):
         c = r["res"]["centerline"]
         ax.plot(c["x"] / D, c["p"], **STYLE.get(case, {}), label=f"eisph {case}, y = D/2")
     ax.axvspan(2, 4, color="0.85", zorder=0, label="lines differ (not scored)")
-    ax.set_xlabel("x / D")
-    ax.set_ylabel(r"p / $\rho$ (m$^2$/s$^2$)")
-    ax.set_title("Duct: pressure along the mid-line")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "duct_p_centerline.png")
+    return common.save_plot(fig, ax, out / "duct_p_centerline.png", "x / D", r"p / $\rho$ (m$^2$/s$^2$)",
+                            "Duct: pressure along the mid-line")
 
 
 def plot_wall_rows(out, refs, results):
@@ -189,24 +184,14 @@ def plot_wall_rows(out, refs, results):
 def plot_contours(out, case, res):
     snap, dx = res["snap"], res["dx"]
     solid = lambda xc, yc: (yc < lower_wall(xc) - 1e-9) | (yc > D + 1e-9)
-    paths = []
-    for field, label, cmap in (("u", "u (m/s)", "jet"), ("p", r"p / $\rho$ (m$^2$/s$^2$)", "jet")):
-        fig, ax = plt.subplots(figsize=(11, 2.4))
-        common.contour_field(ax, snap, field, dx, solid=solid, levels=31, cmap=cmap, label=label)
-        ax.plot(np.linspace(0, 10 * D, 401), lower_wall(np.linspace(0, 10 * D, 401)), color="k", lw=0.8)
-        ax.set_title(f"Duct ({case}): {field} at t = {snap['time']:g} s")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        paths.append(common.save_figure(fig, out / f"{case}_{field}.png"))
-    return paths
+    x = np.linspace(0, 10 * D, 401)
+    return [common.contour_plot(out / f"{case}_{field}.png", snap, field, dx, solid, label, (11, 2.4),
+                                f"Duct ({case}): {field} at t = {snap['time']:g} s", (x, lower_wall(x)))
+            for field, label in (("u", "u (m/s)"), ("p", r"p / $\rho$ (m$^2$/s$^2$)"))]
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, CASES)
-    args = parser.parse_args(argv)
-    cases = common.parse_cases(parser, args.cases, CASES)
+    args, cases = common.parse_arguments(__doc__, CASES, argv)
     refs = load_references()
 
     runs, failed = common.collect_runs(args, cases, CASES, read_run)
@@ -214,13 +199,10 @@ def main(argv=None):
                for case, (summary, res) in runs.items()}
 
     if not results:
-        print("error: no duct case could be evaluated", file=sys.stderr)
-        return 1
+        return common.no_results("duct")
 
     columns, rows = table(results, refs)
     title = "Duct with a one-sided contraction: against the FV solution (D/160)"
-    print(f"\n{title}\n")
-    print(common.format_table(columns, rows))
     notes = ["l2 u: relative l2 of u(y) at the FV points (in-fluid points; ours linearly interpolated). "
              "paper 3D: the paper's l2 at x = 3D (Fig. 18: uniform 0.0622, non-uniform 0.0469).",
              "sep / reat: x / D where u in the first fluid particle row next to the wall (about one dx from it) "
@@ -236,16 +218,13 @@ def main(argv=None):
             xs = ", ".join(f"{x / D:.3f}{'+' if d > 0 else '-'}" for x, d in e[f"crossings_{side}"])
             notes.append(f"{case}: all sign changes of u next to the {side} wall (x/D, + = to positive), row at "
                          f"about {e[f'row_y_{side}'] / D:.3f} D from the wall: {xs or 'none'}")
-    print("\n" + "\n".join(notes))
-
     out = args.out
-    written = list(common.write_table(out / "duct_errors", columns, rows, title=f"# {title}", notes=notes))
+    written = common.report_table(out / "duct_errors", title, columns, rows, notes)
     written += [plot_profiles(out, refs, results), plot_centerline(out, refs, results),
                 plot_wall_rows(out, refs, results)]
     for case, r in results.items():
         written += plot_contours(out, case, r["res"])
-    print("\nwrote " + "\n      ".join(str(p) for p in written))
-    return 1 if failed else 0
+    return common.report_written(written, failed)
 
 
 if __name__ == "__main__":

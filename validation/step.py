@@ -21,7 +21,6 @@ it to <out>/step_recirculation.{csv,md} and draws <out>/step_*.png.
 Run with Debian's interpreter:  /usr/bin/python3 validation/step.py [--run]
 """
 
-import argparse
 import sys
 
 import numpy as np
@@ -116,12 +115,8 @@ def plot_profile(out, results):
         p = r["res"]["x2h"]
         ax.plot(p["u"], p["y"] / H_STEP, **STYLE.get(case, {}), label=f"eisph {case}")
     ax.axvline(0, color="0.5", lw=0.6)
-    ax.set_xlabel("u (m/s)")
-    ax.set_ylabel("y / h")
-    ax.set_title("Backward-facing step: u at x = step + 2 h")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "step_u_x2h.png")
+    return common.save_plot(fig, ax, out / "step_u_x2h.png", "u (m/s)", "y / h",
+                            "Backward-facing step: u at x = step + 2 h")
 
 
 def plot_wall(out, results):
@@ -137,49 +132,37 @@ def plot_wall(out, results):
     ax.axvspan(ARMALY_XR_OVER_H - 0.25, ARMALY_XR_OVER_H + 0.25, color="0.85", zorder=0,
                label="about 3 h (Armaly et al. 1983)")
     ax.axhline(0, color="0.5", lw=0.6)
-    ax.set_xlabel("(x - x_step) / h")
-    ax.set_ylabel("u (m/s)")
-    ax.set_title("Backward-facing step: u just above the lower wall")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    return common.save_figure(fig, out / "step_wall_u.png")
+    return common.save_plot(fig, ax, out / "step_wall_u.png", "(x - x_step) / h", "u (m/s)",
+                            "Backward-facing step: u just above the lower wall")
 
 
 def plot_contour(out, case, res):
     snap, dx = res["snap"], res["dx"]
-    fig, ax = plt.subplots(figsize=(11, 2.6))
-    common.contour_field(ax, snap, "u", dx, solid=solid, levels=31, cmap="jet", label="u (m/s)")
-    try:
-        ax.tricontour(snap["x"][snap["kind"] == 0], snap["y"][snap["kind"] == 0], snap["u"][snap["kind"] == 0],
-                      levels=[0.0], colors="w", linewidths=0.8)
-    except (ValueError, RuntimeError):
-        pass
-    ax.plot([0, X_STEP, X_STEP, 0.8], [H_STEP, H_STEP, 0, 0], color="k", lw=0.8)
-    ax.set_title(f"Backward-facing step ({case}): u at t = {snap['time']:g} s (white: u = 0)")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    return common.save_figure(fig, out / f"step_{case}_u.png")
+
+    def zero_line(ax):
+        try:
+            ax.tricontour(snap["x"][snap["kind"] == 0], snap["y"][snap["kind"] == 0], snap["u"][snap["kind"] == 0],
+                          levels=[0.0], colors="w", linewidths=0.8)
+        except (ValueError, RuntimeError):
+            pass
+
+    return common.contour_plot(out / f"step_{case}_u.png", snap, "u", dx, solid, "u (m/s)", (11, 2.6),
+                               f"Backward-facing step ({case}): u at t = {snap['time']:g} s (white: u = 0)",
+                               ([0, X_STEP, X_STEP, 0.8], [H_STEP, H_STEP, 0, 0]), draw=zero_line)
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    common.add_common_arguments(parser, CASES)
-    args = parser.parse_args(argv)
-    cases = common.parse_cases(parser, args.cases, CASES)
+    args, cases = common.parse_arguments(__doc__, CASES, argv)
 
     runs, failed = common.collect_runs(args, cases, CASES, read_run)
     results = {case: dict(summary=summary, res=res)
                for case, (summary, res) in runs.items()}
 
     if not results:
-        print("error: no step case could be evaluated", file=sys.stderr)
-        return 1
+        return common.no_results("step")
 
     columns, rows = table(results)
     title = "Backward-facing step (expansion ratio 2, Re_D = 100): recirculation behind the step"
-    print(f"\n{title}\n")
-    print(common.format_table(columns, rows))
     notes = ["x_r/h: first change of u from negative to positive on lower_wall_near (h/40 above the lower wall), "
              "measured from the step face x = 0.2, in step heights h = 0.05 m. x_r/h (snapshot row): the same from "
              "the first fluid particle row above the lower wall in the last snapshot.",
@@ -191,15 +174,12 @@ def main(argv=None):
     for case, r in results.items():
         xs = ", ".join(f"{over_h(x):.3f}{'+' if d > 0 else '-'}" for x, d in r["res"]["recirculation"]["crossings"])
         notes.append(f"{case}: all sign changes on lower_wall_near (x/h): {xs or 'none'}")
-    print("\n" + "\n".join(notes))
-
     out = args.out
-    written = list(common.write_table(out / "step_recirculation", columns, rows, title=f"# {title}", notes=notes))
+    written = common.report_table(out / "step_recirculation", title, columns, rows, notes)
     written += [plot_profile(out, results), plot_wall(out, results)]
     for case, r in results.items():
         written.append(plot_contour(out, case, r["res"]))
-    print("\nwrote " + "\n      ".join(str(p) for p in written))
-    return 1 if failed else 0
+    return common.report_written(written, failed)
 
 
 if __name__ == "__main__":
