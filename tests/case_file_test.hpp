@@ -1,6 +1,7 @@
 // Test support for the case-reader suites: case files in a scratch
-// directory, the message of the CaseError a file gives, and "file:line" of
-// the line of a case text that holds a given piece.
+// directory, the message of the CaseError a file gives, "file:line" of the
+// line of a case text that holds a given piece, and the check that a case
+// text fails with a one-line message at that place.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -14,15 +15,15 @@
 #include "case/case_reader.hpp"
 #include "scratch_dir.hpp"
 
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << "in: " << (text)
+
 namespace eisph::testing {
 
 class CaseFileTest : public ScratchDirTest {
  protected:
   std::filesystem::path write_case(std::string_view text, const std::string& file_name = "case.toml") const {
-    std::filesystem::create_directories(dir_);
-    const std::filesystem::path file = dir_ / file_name;
-    std::ofstream(file) << text;
-    return file;
+    return write_file(file_name, text);
   }
 
   // The message of the CaseError that reading `file` with `overrides` throws.
@@ -50,6 +51,20 @@ class CaseFileTest : public ScratchDirTest {
     for (std::size_t i = 0; i < end && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
     return (dir_ / "case.toml").string() + ":" + std::to_string(line);
   }
+
+  // Reading `text` as case.toml (with `overrides`) fails with a one-line
+  // message that contains `key` and `reason` and, unless `piece` is empty,
+  // starts with the place of the line holding `piece` and ": ".
+  void expect_error(const std::string& text, std::string_view piece, std::string_view key, std::string_view reason,
+                    const std::vector<std::string>& overrides = {}) const {
+    const std::string message = error_of_text(text, overrides);
+    if (!piece.empty()) {
+      EXPECT_EQ(message.rfind(place_of(text, piece) + ": ", 0), 0u) << "place of '" << piece << "' in: " << message;
+    }
+    EXPECT_CONTAINS(message, key);
+    EXPECT_CONTAINS(message, reason);
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 };
 
 // `text` with its first `from` replaced by `to` (a test failure if absent).
@@ -61,6 +76,3 @@ inline std::string replaced(std::string text, std::string_view from, std::string
 }
 
 }  // namespace eisph::testing
-
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "in: " << (text)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <string_view>
 
 #include <unistd.h>
 
@@ -24,6 +25,15 @@ class ScratchDirTest : public ::testing::Test {
     std::filesystem::remove_all(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Writes `text` to the file `name` in the scratch directory (creating it); returns its path.
+  std::filesystem::path write_file(const std::string& name, std::string_view text) const {
+    std::filesystem::create_directories(dir_);
+    const std::filesystem::path file = dir_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
   std::filesystem::path dir_;
 };
 

@@ -51,19 +51,9 @@ velocity = 1
 length = 0.1
 )toml";
 
-class CaseGeometryErrors : public testing::CaseFileTest {
- protected:
-  // Reading `text` fails with a message that starts with the place of the
-  // line holding `piece` and contains `key` and `reason`.
-  void expect_error(const std::string& text, std::string_view piece, std::string_view key,
-                    std::string_view reason) const {
-    const std::string message = error_of_text(text);
-    EXPECT_EQ(message.rfind(place_of(text, piece) + ": ", 0), 0u) << "place of '" << piece << "' in: " << message;
-    EXPECT_CONTAINS(message, key);
-    EXPECT_CONTAINS(message, reason);
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
-};
+// expect_error (case_file_test.hpp): the message starts with the place of
+// the line holding `piece` (never empty here) and contains `key` and `reason`.
+using CaseGeometryErrors = testing::CaseFileTest;
 
 using CaseGeometryBodyErrors = CaseGeometryErrors;
 using CaseGeometryOutputErrors = CaseGeometryErrors;

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "case/case_reader.hpp"
@@ -52,18 +51,7 @@ class CaseMesh : public testing::CaseFileTest {
  protected:
   void SetUp() override {
     CaseFileTest::SetUp();
-    std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / "duct.geo") << "// the reader only checks that it exists\n";
-  }
-  void expect_error(const std::string& text, std::string_view piece, std::string_view key, std::string_view reason,
-                    const std::vector<std::string>& overrides = {}) const {
-    const std::string message = error_of_text(text, overrides);
-    if (!piece.empty()) {
-      EXPECT_EQ(message.rfind(place_of(text, piece) + ": ", 0), 0u) << "place of '" << piece << "' in: " << message;
-    }
-    EXPECT_CONTAINS(message, key);
-    EXPECT_CONTAINS(message, reason);
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    write_file("duct.geo", "// the reader only checks that it exists\n");
   }
 };
 

@@ -5,53 +5,23 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <string_view>
-#include <vector>
+
+#include "case_file_test.hpp"
 
 namespace eisph {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A scratch directory for case files, removed at the end of each test.
-class CaseReaderTest : public ::testing::Test {
+// A scratch directory for case files (case_file_test.hpp), there from the start of each test.
+class CaseReaderTest : public testing::CaseFileTest {
  protected:
   void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / "eisph_case_reader" / test->name();
-    fs::remove_all(dir_);
+    CaseFileTest::SetUp();
     fs::create_directories(dir_);
   }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-    fs::remove(dir_.parent_path(), ignored);  // only if no other test still uses it
-  }
-
-  fs::path write_case(std::string_view text, const std::string& file_name = "case.toml") const {
-    const fs::path file = dir_ / file_name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
-  // The message of the CaseError that reading `file` with `overrides` throws.
-  static std::string error_of(const fs::path& file, const std::vector<std::string>& overrides = {}) {
-    try {
-      read_case(file, overrides);
-    } catch (const CaseError& error) {
-      return error.what();
-    }
-    ADD_FAILURE() << "no CaseError for " << file;
-    return {};
-  }
-
-  fs::path dir_;
 };
-
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "in: " << (text)
 
 using CaseReaderDefaults = CaseReaderTest;
 using CaseReaderErrors = CaseReaderTest;

@@ -24,12 +24,7 @@ TEST_F(CaseReaderMethod, MethodWordsAreReadAndEisphIsTheDefault) {
 }
 
 TEST_F(CaseReaderMethod, UnknownMethodIsOneLineNamingTheKey) {
-  const std::string text = "[solver]\nmethod = \"sph\"\n";
-  const std::string message = error_of_text(text);
-  EXPECT_NE(message.find(place_of(text, "method")), std::string::npos) << message;
-  EXPECT_NE(message.find("solver.method"), std::string::npos) << message;
-  EXPECT_NE(message.find("\"lisph\""), std::string::npos) << message;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  expect_error("[solver]\nmethod = \"sph\"\n", "method", "solver.method", "\"lisph\"");
 }
 
 TEST_F(CaseReaderMethod, CourantDefaultsPerMethodAndTheCaseOverrides) {
@@ -55,12 +50,8 @@ TEST_F(CaseReaderMethod, SoundSpeedDefaultsToTenTimesTheReferenceVelocity) {
 }
 
 TEST_F(CaseReaderMethod, SoundSpeedBelowTenTimesTheReferenceVelocityIsRejected) {
-  const std::string text = "[cavity]\nlid_velocity = 2.0\n[solver]\nmethod = \"wcsph\"\nsound_speed = 15.0\n";
-  const std::string message = error_of_text(text);
-  EXPECT_NE(message.find(place_of(text, "sound_speed")), std::string::npos) << message;
-  EXPECT_NE(message.find("solver.sound_speed"), std::string::npos) << message;
-  EXPECT_NE(message.find("10 U_ref"), std::string::npos) << message;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  expect_error("[cavity]\nlid_velocity = 2.0\n[solver]\nmethod = \"wcsph\"\nsound_speed = 15.0\n", "sound_speed",
+               "solver.sound_speed", "10 U_ref");
   EXPECT_NE(error_of_text("[solver]\nsound_speed = -1\n").find("solver.sound_speed"), std::string::npos);
   EXPECT_NE(error_of_text("[solver]\nsound_speed = \"fast\"\n").find("solver.sound_speed"), std::string::npos);
 }

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "case/case_config.hpp"
+#include "flow_test.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "solver/eisph_solver.hpp"
 #include "solver/surface_diagnostics.hpp"
@@ -19,37 +19,14 @@
 namespace eisph {
 namespace {
 
-ScalarFunction constant(double c) {
-  return [c](double) { return c; };
-}
-
-// The channel 0 < y < D with walls at rest, x from 0 to length.
-CaseConfig channel(double D, double length, double dx) {
-  CaseConfig c;
-  auto& g = c.geometry;
-  g.dx = dx;
-  g.x_min = 0;
-  g.x_max = length;
-  g.lower.shape.y_of_x = constant(0.0);
-  g.upper.shape.y_of_x = constant(D);
-  c.reference.length = D;
-  return c;
-}
+using testing::channel;
+using testing::constant;
+using testing::couette_exact;
 
 std::vector<SamplePoint> across(double x, double D, int n) {
   std::vector<SamplePoint> pts;
   for (int k = 0; k < n; ++k) pts.push_back({x, D * k / (n - 1)});
   return pts;
-}
-
-// u(y, t) of start-up Couette flow (cases.md, section 2).
-double couette_exact(double y, double t, double U0, double d, double nu) {
-  double u = U0 * y / d;
-  for (int n = 1; n <= 400; ++n) {
-    const double npi = n * std::numbers::pi;
-    u += 2 * U0 / npi * (n % 2 == 0 ? 1.0 : -1.0) * std::sin(npi * y / d) * std::exp(-nu * npi * npi * t / (d * d));
-  }
-  return u;
 }
 
 TEST(ChannelFlowCouette, StartUpMatchesTheExactSeriesAtFourTimes) {

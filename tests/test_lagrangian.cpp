@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
+#include "flow_test.hpp"
 #include "geometry/cavity.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/sph_operators.hpp"
@@ -37,13 +37,8 @@ CaseConfig cavity_case(int n, double nu, SolverMethod method, double courant) {
 
 // The channel 0 < y < d, periodic in x over `period`, the upper wall moving at U0.
 CaseConfig couette_case(double d, double period, double dx, double U0, double nu, SolverMethod method, double courant) {
-  CaseConfig c;
+  CaseConfig c = testing::channel(d, period, dx);
   auto& g = c.geometry;
-  g.dx = dx;
-  g.x_min = 0;
-  g.x_max = period;
-  g.lower.shape.y_of_x = [](double) { return 0.0; };
-  g.upper.shape.y_of_x = [d](double) { return d; };
   g.upper.u = U0;
   g.left.kind = g.right.kind = EndKind::periodic;
   c.reference = {U0, d};
@@ -54,14 +49,7 @@ CaseConfig couette_case(double d, double period, double dx, double U0, double nu
   return c;
 }
 
-double couette_exact(double y, double t, double U0, double d, double nu) {
-  double u = U0 * y / d;
-  for (int n = 1; n <= 400; ++n) {
-    const double npi = n * std::numbers::pi;
-    u += 2 * U0 / npi * (n % 2 == 0 ? 1.0 : -1.0) * std::sin(npi * y / d) * std::exp(-nu * npi * npi * t / (d * d));
-  }
-  return u;
-}
+using testing::couette_exact;
 
 // Sampled at the current particle positions (inactive ones left out).
 Eigen::VectorXd sample(const FlowSolver& solver, const std::vector<SamplePoint>& pts, const Eigen::VectorXd& field) {

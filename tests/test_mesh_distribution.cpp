@@ -8,11 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 
 #include "case/case_reader.hpp"
+#include "mesh_geo.hpp"
 #include "scratch_dir.hpp"
 
 namespace eisph {
@@ -29,16 +29,10 @@ Physical Curve("walls") = {1, 2, 4}; Physical Curve("lid") = {3};
 )";
 
 // A channel [0, 2] x [0, 1] with a cylinder of radius 0.2 at (0.6, 0.5), size 0.05.
-constexpr const char* cylinder_geo = R"(
-lc = 0.05;
-Point(1) = {0, 0, 0, lc}; Point(2) = {2, 0, 0, lc}; Point(3) = {2, 1, 0, lc}; Point(4) = {0, 1, 0, lc};
-Point(5) = {0.6, 0.5, 0, lc}; Point(6) = {0.4, 0.5, 0, lc}; Point(7) = {0.8, 0.5, 0, lc};
-Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
-Circle(5) = {6, 5, 7}; Circle(6) = {7, 5, 6};
-Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6}; Plane Surface(1) = {1, 2};
-Physical Curve("lower") = {1}; Physical Curve("upper") = {3}; Physical Curve("inlet") = {4};
+const std::string cylinder_geo = testing::cylinder_channel_geo(
+    R"(Physical Curve("lower") = {1}; Physical Curve("upper") = {3}; Physical Curve("inlet") = {4};
 Physical Curve("outlet") = {2}; Physical Curve("cylinder") = {5, 6};
-)";
+)");
 
 MeshBoundary wall(const std::string& group, double u = 0, bool body = false) {
   MeshBoundary b;
@@ -50,11 +44,7 @@ MeshBoundary wall(const std::string& group, double u = 0, bool body = false) {
 
 class MeshDistributionTest : public testing::ScratchDirTest {
  protected:
-  std::string write(const std::string& name, const std::string& text) const {
-    std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
+  std::string write(const std::string& name, const std::string& text) const { return write_file(name, text).string(); }
   MeshGeometry square_spec() const {
     MeshGeometry spec;
     spec.file = write("square.geo", square_geo);

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "geometry/channel.hpp"
@@ -27,10 +26,8 @@ class MeshErrors : public testing::ScratchDirTest {
   // with the [[mesh.boundary]] groups `groups` (walls).
   std::string error_of(const std::string& text, const std::vector<std::string>& groups,
                        const std::string& name = "mesh.geo") const {
-    std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / name) << text;
     MeshGeometry spec;
-    spec.file = (dir_ / name).string();
+    spec.file = write_file(name, text).string();
     for (const auto& g : groups) {
       MeshBoundary b;
       b.group = g;

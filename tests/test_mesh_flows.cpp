@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "case/case_config.hpp"
+#include "flow_test.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "scratch_dir.hpp"
 #include "solver/eisph_solver.hpp"
@@ -27,9 +28,7 @@ constexpr double D = 0.1, L = 0.2, U = 0.01, nu = 1e-3, dx = D / 16;  // Re = U 
 
 double exact_u(double y) { return 6 * U * y * (D - y) / (D * D); }
 
-ScalarFunction constant(double c) {
-  return [c](double) { return c; };
-}
+using testing::constant;
 
 CaseConfig common() {
   CaseConfig c;
@@ -41,12 +40,8 @@ CaseConfig common() {
 
 CaseConfig lattice_case() {
   CaseConfig c = common();
+  c.geometry = testing::channel(D, L, dx).geometry;
   auto& g = c.geometry;
-  g.dx = dx;
-  g.x_min = 0;
-  g.x_max = L;
-  g.lower.shape.y_of_x = constant(0.0);
-  g.upper.shape.y_of_x = constant(D);
   g.left.kind = EndKind::inlet;
   g.left.inlet_u = exact_u;
   g.left.inlet_v = constant(0.0);

@@ -12,23 +12,17 @@
 #include "app/run_case.hpp"
 #include "case/case_reader.hpp"
 #include "geometry/channel.hpp"
+#include "mesh_geo.hpp"
 #include "scratch_dir.hpp"
 
 namespace eisph {
 namespace {
 
 // A channel [0, 2] x [0, 1] with a cylinder of radius 0.2 at (0.6, 0.5).
-constexpr const char* channel_geo = R"(
-lc = 0.05;
-Point(1) = {0, 0, 0, lc}; Point(2) = {2, 0, 0, lc}; Point(3) = {2, 1, 0, lc}; Point(4) = {0, 1, 0, lc};
-Point(5) = {0.6, 0.5, 0, lc}; Point(6) = {0.4, 0.5, 0, lc}; Point(7) = {0.8, 0.5, 0, lc};
-Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
-Circle(5) = {6, 5, 7}; Circle(6) = {7, 5, 6};
-Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6}; Plane Surface(1) = {1, 2};
-Physical Curve("walls") = {1, 3}; Physical Curve("inlet") = {4};
+const std::string channel_geo = testing::cylinder_channel_geo(R"(Physical Curve("walls") = {1, 3}; Physical Curve("inlet") = {4};
 Physical Curve("outlet") = {2}; Physical Curve("cylinder") = {5, 6};
 Mesh.Algorithm = 6;
-)";
+)");
 
 constexpr const char* channel_case = R"toml([mesh]
 file = "channel.geo"
@@ -61,10 +55,8 @@ points = 21
 class MeshRun : public testing::ScratchDirTest {
  protected:
   std::filesystem::path write_case(const std::string& text) const {
-    std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / "channel.geo") << channel_geo;
-    std::ofstream(dir_ / "case.toml") << text;
-    return dir_ / "case.toml";
+    write_file("channel.geo", channel_geo);
+    return write_file("case.toml", text);
   }
 };
 
