@@ -20,7 +20,8 @@ whatever the step, the shifting coefficient or the dummy rule (README).
 A run that blew up (wcsph at Re = 1000, README) is listed with the time it
 reached and no errors. Also the particles lost, the wall guard's pushes,
 steps, wall time and the cost per step. Writes
-<out>/methods_errors_<corners>_t<T>.{csv,md} and <out>/methods_<corners>_t<T>.png
+<out>/methods_errors_<corners>_t<T>.{csv,md} and <out>/methods_<corners>_t<T>.png (a dot in T
+written p: t0p3)
 (against eisph: methods_errors_t<T>, methods_t<T> for the lid corners, as before).
 
 Run with Debian's interpreter:  /usr/bin/python3 validation/methods.py [--run] [--time T] [--corners C]
@@ -66,7 +67,8 @@ def obtain(args, method):
     if not (run_dir / "summary.json").is_file():
         return None, None, failed
     s = common.read_summary(run_dir)
-    reached = s.get("steady") or abs(s.get("simulated_time", 0) - args.time) < 1e-6 * args.time + 1e-9
+    # T reached: the run's last step ends within one dt of it (T need not be a multiple of dt).
+    reached = s.get("steady") or s.get("simulated_time", 0) > args.time - s.get("dt", 0) - 1e-9 * args.time
     # A run that stopped early (blew up) is not compared: its profiles are of another time.
     return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") != "diverged"
 
@@ -95,6 +97,7 @@ def main(argv=None):
         if s is not None:
             runs[m] = dict(summary=s, profiles=profiles)
 
+    tag = f"{args.time:g}".replace(".", "p")  # file names: 0.3 -> 0p3 (a dot would be read as a suffix)
     corners = {"half": "lid corners at U/2", "lid": "lid corners moving", "wall": "lid corners at rest"}[args.corners]
     if args.against == "eisph":
         if runs.get("eisph", {}).get("profiles") is None:
@@ -114,7 +117,7 @@ def main(argv=None):
         notes = ["l2 against the EISPH profiles at the same time (not a steady state).",
                  "paper p: the paper's steady l2 of p (its EISPH and LISPH), for reference only: not comparable with "
                  "a transient difference."]
-        stem = f"methods_errors_t{args.time:g}" if args.corners == "lid" else f"methods_errors_{args.corners}_t{args.time:g}"
+        stem = f"methods_errors_t{tag}" if args.corners == "lid" else f"methods_errors_{args.corners}_t{tag}"
     else:
         ref = cavity.load_references()[1000]
         columns = ["method", "lid corners", "status", "t (s)", "l2 u Ghia", "l2 v Ghia", "paper u, v", "l2 u FV", "l2 v FV",
@@ -138,7 +141,7 @@ def main(argv=None):
                  "LISPH); its lid-corner treatment is not stated.",
                  "eisph stops at its steady state (tolerance 1e-5) if that comes before T; the Lagrangian runs go to T.",
                  "status 'diverged': the run blew up before T; no errors are given (see README for what was tried)."]
-        stem = f"methods_errors_{args.corners}_t{args.time:g}"
+        stem = f"methods_errors_{args.corners}_t{tag}"
     print(f"\n{title}\n\n{common.format_table(columns, rows)}\n\n" + "\n".join(notes))
     out = args.out
     written = list(common.write_table(out / stem, columns, rows, title=f"# {title}", notes=notes))
