@@ -296,3 +296,35 @@ TEST(MovingParticles, ALostParticleIsCountedAndWhereItWasFoundIsRecorded) {
 
 }  // namespace
 }  // namespace eisph
+
+namespace eisph {
+namespace {
+
+// A fluid particle alone in a void (every particle within its support taken
+// out) would give the lisph pressure matrix a zero row and column (its LU
+// failed at t ~ 35 s on the 60 x 60 cavity at Re = 1000): it is taken out,
+// counted as isolated, and the step goes on without it.
+TEST(LagrangianCavity, LisphTakesOutAParticleAloneInAVoid) {
+  const auto solver = make_flow_solver(cavity_case(20, 0.01, SolverMethod::lisph, 1.0));
+  const ParticleSet& ps = solver->particles();
+  std::size_t centre = ps.size();
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    if (ps.kind[a] == ParticleKind::fluid && std::hypot(ps.x[a] - 0.5, ps.y[a] - 0.5) < 1e-9) centre = a;
+  ASSERT_LT(centre, ps.size());
+  const double support = QuarticKernel::support_factor * solver->kernel().h();
+  std::vector<bool> inactive(ps.size(), false);
+  std::size_t emptied = 0;
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    if (a != centre && std::hypot(ps.x[a] - 0.5, ps.y[a] - 0.5) < support + 1e-9) inactive[a] = true, ++emptied;
+  ASSERT_GT(emptied, 20u);  // the 28 or so neighbours of a lattice particle
+  solver->set_positions(ps.x, ps.y, inactive);
+  ASSERT_NO_THROW(solver->step());
+  const ParticleLoss loss = solver->particle_loss();
+  EXPECT_EQ(loss.isolated, 1u);
+  EXPECT_TRUE(solver->inactive()[centre]);
+  EXPECT_DOUBLE_EQ(loss.last_lost_x, 0.5);
+  EXPECT_EQ(solver->state().step, 1);
+}
+
+}  // namespace
+}  // namespace eisph

@@ -70,7 +70,7 @@ def obtain(args, method):
     # T reached: the run's last step ends within one dt of it (T need not be a multiple of dt).
     reached = s.get("steady") or s.get("simulated_time", 0) > args.time - s.get("dt", 0) - 1e-9 * args.time
     # A run that stopped early (blew up) is not compared: its profiles are of another time.
-    return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") != "diverged"
+    return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") not in ("diverged", "failed")
 
 
 def bookkeeping(s):

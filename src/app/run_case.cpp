@@ -230,7 +230,17 @@ class CaseRun {
     // Stop when the next step would pass the end time by more than half a step.
     while (solver_.state().time + 0.5 * solver_.dt() < c.time.end) {
       last_good = solver_.state();
-      const StepResult r = solver_.step();
+      StepResult r;
+      try {
+        r = solver_.step();
+      } catch (const std::runtime_error& e) {  // e.g. a singular pressure matrix on moving particles
+        progress.message(fmt::format("eisph: step {} failed: {}. Wrote the last good state (step {}) to {}.",
+                                     last_good.step + 1, e.what(), last_good.step, (out_ / "fields").string()));
+        record_.status = "failed";
+        write_snapshot(last_good);
+        status = run_diverged;
+        break;
+      }
       const FlowState& s = solver_.state();
       report.step = s.step;
       report.time = s.time;
@@ -320,13 +330,13 @@ class CaseRun {
     const ParticleLoss loss = solver_.particle_loss();
     const PhaseTimes& t = solver_.phase_times();
     const double steps = steps_taken();
-    std::string text = fmt::format("  particles lost (crossed a wall): {}; pushed off a wall: {}; closer than 0.1 dx to a wall: {}; "
-                                   "rebuild per step: neighbours+operators {:.3g} ms, factorisation {:.3g} ms, solve {:.3g} ms",
-                                   loss.crossed_wall, loss.pushed_off_wall, loss.near_wall, 1e3 * t.neighbours_operators / steps,
+    std::string text = fmt::format("  particles lost (crossed a wall): {}; alone in a void: {}; pushed off a wall: {}; closer than 0.1 dx "
+                                   "to a wall: {}; rebuild per step: neighbours+operators {:.3g} ms, factorisation {:.3g} ms, solve {:.3g} ms",
+                                   loss.crossed_wall, loss.isolated, loss.pushed_off_wall, loss.near_wall, 1e3 * t.neighbours_operators / steps,
                                    1e3 * t.factorisation / steps, 1e3 * t.poisson_solve / steps);
     if (solver_.method() == SolverMethod::wcsph)
       text += fmt::format("; max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
-    if (loss.crossed_wall > 0)
+    if (loss.crossed_wall + loss.isolated > 0)
       text += fmt::format("; the last lost was found at ({:.6g}, {:.6g}), t = {:.6g} s", loss.last_lost_x, loss.last_lost_y,
                           loss.last_lost_time);
     return text;
@@ -399,9 +409,9 @@ class CaseRun {
     }
     if (solver_.particles_move()) {
       const ParticleLoss loss = solver_.particle_loss();
-      text += fmt::format("particles lost {} (pushed off a wall {}, near a wall {})", loss.crossed_wall, loss.pushed_off_wall,
-                          loss.near_wall);
-      if (loss.crossed_wall > 0)
+      text += fmt::format("particles lost {} (alone in a void {}, pushed off a wall {}, near a wall {})", loss.crossed_wall,
+                          loss.isolated, loss.pushed_off_wall, loss.near_wall);
+      if (loss.crossed_wall + loss.isolated > 0)
         text += fmt::format(", the last at ({:.4g}, {:.4g}), t = {:.4g} s", loss.last_lost_x, loss.last_lost_y, loss.last_lost_time);
       if (solver_.method() == SolverMethod::wcsph) text += fmt::format(", max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
       text += "   ";
@@ -562,9 +572,9 @@ class CaseRun {
     summary["forces"] = forces;
     const ParticleLoss loss = solver_.particle_loss();
     summary["particles_moving"] = solver_.particles_move();
-    summary["particles_lost"] = {{"crossed_wall", loss.crossed_wall}, {"pushed_off_wall", loss.pushed_off_wall},
-                                 {"near_wall_last_step", loss.near_wall}};
-    if (loss.crossed_wall > 0)
+    summary["particles_lost"] = {{"crossed_wall", loss.crossed_wall}, {"isolated", loss.isolated},
+                                 {"pushed_off_wall", loss.pushed_off_wall}, {"near_wall_last_step", loss.near_wall}};
+    if (loss.crossed_wall + loss.isolated > 0)
       summary["particles_lost"]["last_lost"] = {{"x", loss.last_lost_x}, {"y", loss.last_lost_y}, {"time", loss.last_lost_time}};
     if (solver_.method() == SolverMethod::wcsph) {
       summary["sound_speed"] = config_.solver.sound_speed;

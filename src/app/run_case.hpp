@@ -11,7 +11,7 @@ namespace eisph {
 // Exit statuses of a run (bad input, status 2, is reported before a run starts).
 enum RunStatus : int {
   run_ok = 0,           // reached steady state or the end time
-  run_diverged = 3,     // non-finite values or speeds far above U_ref
+  run_diverged = 3,     // non-finite values, speeds far above U_ref, or a step that failed (summary status "failed")
   run_interrupted = 130 // SIGINT / SIGTERM: outputs of the last step written
 };
 

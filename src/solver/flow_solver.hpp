@@ -55,6 +55,9 @@ struct ParticleLoss {
   std::size_t crossed_wall = 0;  // fluid particles found outside the fluid region (taken out)
   std::size_t near_wall = 0;     // fluid particles closer than 0.1 dx to a wall particle, at the last step
   std::size_t pushed_off_wall = 0;  // corrections of the wall guard (solver/wall_guard.hpp), summed over the run
+  // Fluid particles taken out because no other particle was within their
+  // support (alone in a void; lisph: a zero row and column of the pressure matrix).
+  std::size_t isolated = 0;
   // Where and when the last lost particle was found (NaN while none is lost).
   double last_lost_x = std::numeric_limits<double>::quiet_NaN(), last_lost_y = last_lost_x, last_lost_time = last_lost_x;
 };

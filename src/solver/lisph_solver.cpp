@@ -46,6 +46,24 @@ StepResult LisphSolver::step() {
   auto start = Clock::now();
   // Volumes as they are: V_a = m_a / rho, fixed (eq. 23 once, at the start, on a mesh).
   const SphOperators op = build_sph_operators(ps, config_.kernel, config_.solver.pressure_gradient, VolumeRule::keep);
+  // A fluid particle alone in a void (no particle within its support) would
+  // make the pressure matrix singular: it is taken out, counted, and the step
+  // starts again without it.
+  std::size_t alone = 0;
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    if (ps.kind[a] != ParticleKind::fluid || op.pairs.offset[a + 1] > op.pairs.offset[a]) continue;
+    const auto b = static_cast<std::size_t>(active.index[a]);
+    inactive_[b] = true;
+    const auto e = static_cast<Eigen::Index>(b);
+    state_.u[e] = state_.v[e] = state_.p[e] = 0.0;
+    loss_.last_lost_x = ps.x[a], loss_.last_lost_y = ps.y[a], loss_.last_lost_time = state_.time;
+    ++alone;
+  }
+  if (alone > 0) {
+    loss_.isolated += alone;
+    times_.neighbours_operators += seconds_since(start);
+    return step();
+  }
   const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);
   start = Clock::now();
