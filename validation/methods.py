@@ -75,7 +75,7 @@ def obtain(args, method):
 
 def bookkeeping(s):
     lost = s.get("particles_lost", {})
-    return [common.fmt(lost.get("crossed_wall", 0)), common.fmt(lost.get("pushed_off_wall", 0)), common.fmt(s.get("steps")),
+    return [common.fmt(lost.get("crossed_wall", 0) + lost.get("isolated", 0)), common.fmt(lost.get("pushed_off_wall", 0)), common.fmt(s.get("steps")),
             common.fmt(1e3 * s.get("seconds_per_step", float("nan")), ".1f"), common.fmt(s.get("wall_seconds"), ".1f")]
 
 
