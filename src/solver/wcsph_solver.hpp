@@ -68,8 +68,9 @@
 // (Adami et al. 2012; 2.48 s, and 0.45 s without shifting), and that with a
 // wall guard reflecting particles in the clearance line (2.54 s). Re = 100
 // (re100_n60.toml): 1.46 s at the file's C_t = 0.2, 0.85 s at 0.5, 2.26 s
-// with the reflecting guard alone; 0.33 s with the Adami wall pressure (no
-// background pressure with it: not tried). None of these is kept: on the
+// with the reflecting guard alone; with the Adami wall pressure 0.33 s, and
+// with it a background pressure of 2 or 10 rho U^2 in the momentum equation
+// 0.49 s and 1.09 s (the wall guard then pushing 17 particles a step). None of these is kept: on the
 // 20 x 20 cavity shifting raised max |rho/rho0 - 1| from 0.18 to 0.28 and the
 // reflecting guard to 0.38, and none stabilised the 60 x 60 runs.
 // What grows first (re100_n60, snapshots every 0.1 s): the pressure of the
@@ -79,8 +80,12 @@
 // stays below 10 until the blow-up; the wall guard meanwhile pushes about 1.7
 // particles a step (17,520 in 10,063 steps). A fixed particle given the lid's
 // velocity has no mass flux to balance its continuity sum, so its density
-// drifts; a wall density that cannot drift (Adami's) is the next thing to
-// try, with the background pressure that formulation assumes.
+// drifts; but a wall density that cannot drift (Adami's), with or without a
+// background pressure, failed sooner. Not tried: Adami's full wall rule
+// (the wall's acceleration term, extrapolated dummy velocities), the
+// transport-velocity formulation, a kernel whose gradient does not vanish at
+// r = 0 (the wall guard makes coincident pairs, which the quartic's
+// grad W(0) = 0 never separates).
 #pragma once
 
 #include "solver/lagrangian_solver.hpp"
