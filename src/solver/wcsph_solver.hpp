@@ -70,9 +70,10 @@
 // (re100_n60.toml): 1.46 s at the file's C_t = 0.2, 0.85 s at 0.5, 2.26 s
 // with the reflecting guard alone; with the Adami wall pressure 0.33 s, and
 // with it a background pressure of 2 or 10 rho U^2 in the momentum equation
-// 0.49 s and 1.09 s (the wall guard then pushing 17 particles a step). None of these is kept: on the
-// 20 x 20 cavity shifting raised max |rho/rho0 - 1| from 0.18 to 0.28 and the
-// reflecting guard to 0.38, and none stabilised the 60 x 60 runs.
+// 0.49 s and 1.09 s (the wall guard then pushing 17 particles a step). None
+// of these is kept: on the 20 x 20 cavity shifting raised max |rho/rho0 - 1|
+// from 0.18 to 0.28 and the reflecting guard to 0.38, and none stabilised the
+// 60 x 60 runs.
 // What grows first (re100_n60, snapshots every 0.1 s): the pressure of the
 // lid's own particles next to the downstream corner, x = 54-58 dx, from
 // continuity over their fluid neighbours: 37, 142, 325, 755, 1099 and
