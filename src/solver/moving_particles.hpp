@@ -54,6 +54,9 @@ std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in
 // moves by dr_a in `all` (active.index), and its velocity is carried there:
 //   u_a += dr_a . grad u_a,  grad u_a = sum_b V_b (u_b - u_a) grad_a W_ab
 // (the difference gradient, Xu et al.'s Taylor correction); u, v are over `ps`.
+// These are Xu et al.'s eqs. 35 and 34 as PySPH implements them (its
+// SimpleShift, default C = 0.04 as here, and CorrectVelocities), against
+// which this was checked; the paper's own text was not at hand.
 void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, double coefficient,
                      double max_speed, double dt, Eigen::VectorXd& u, Eigen::VectorXd& v, ParticleSet& all);
 
