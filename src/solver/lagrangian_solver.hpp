@@ -22,6 +22,8 @@ class LagrangianSolver : public FlowSolver {
   const QuarticKernel& kernel() const override { return kernel_; }
   const FlowState& state() const override { return state_; }
   void set_state(FlowState state) override;  // throws std::invalid_argument if the sizes do not match
+  // A restart's positions and inactive marks; the inactive particles are
+  // counted as crossed_wall (a checkpoint does not say why each was taken out).
   void set_positions(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<bool>& inactive) override;
   double dt() const override { return dt_; }

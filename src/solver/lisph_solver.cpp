@@ -15,7 +15,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
 }  // namespace
 
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
