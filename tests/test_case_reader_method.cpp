@@ -56,6 +56,15 @@ TEST_F(CaseReaderMethod, SoundSpeedBelowTenTimesTheReferenceVelocityIsRejected) 
   EXPECT_NE(error_of_text("[solver]\nsound_speed = \"fast\"\n").find("solver.sound_speed"), std::string::npos);
 }
 
+TEST_F(CaseReaderMethod, ShiftingLawKeys) {
+  const CaseConfig d = read_case(write_case(""));
+  EXPECT_DOUBLE_EQ(d.solver.particle_shifting, 0.04);
+  EXPECT_DOUBLE_EQ(d.solver.fickian_shifting, 0.0);  // Xu's law unless asked
+  const CaseConfig f = read_case(write_case("[solver]\nmethod = \"lisph\"\nfickian_shifting = 4\n"));
+  EXPECT_DOUBLE_EQ(f.solver.fickian_shifting, 4.0);
+  EXPECT_NE(error_of_text("[solver]\nfickian_shifting = -1\n").find("solver.fickian_shifting"), std::string::npos);
+}
+
 TEST_F(CaseReaderMethod, LagrangianMethodsRefuseInletsAndOutlets) {
   const fs::path duct = fs::path(EISPH_SOURCE_DIR) / "cases" / "duct" / "uniform.toml";
   const std::string message = error_of(duct, {"solver.method=lisph"});

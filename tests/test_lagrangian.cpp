@@ -328,3 +328,47 @@ TEST(LagrangianCavity, LisphTakesOutAParticleAloneInAVoid) {
 
 }  // namespace
 }  // namespace eisph
+
+namespace eisph {
+namespace {
+
+// Both shifting laws on a lattice with one particle missing: a particle of a
+// complete lattice neighbourhood does not move (the sums cancel by symmetry),
+// the neighbours of the hole move into it (along -x for the one on its +x
+// side), and a uniform velocity is carried unchanged (its gradient is zero).
+void check_shifting_fills_a_hole(Shifting law) {
+  const double dx = 0.1;
+  ParticleSet all;
+  all.dx = dx;
+  for (int j = 0; j < 21; ++j)
+    for (int i = 0; i < 21; ++i)
+      if (!(i == 10 && j == 10)) all.add(i * dx, j * dx, dx * dx, ParticleKind::fluid);
+  const ActiveSet active = active_particles(all, std::vector<bool>(all.size(), false));
+  // h = 1.3 dx: no lattice neighbour sits exactly on the support 2.5 h, where
+  // Xu's law (no kernel weight) would see round-off decide membership.
+  const NeighbourPairs pairs = find_neighbour_pairs(active.particles, 1.3);
+  const auto n = static_cast<Eigen::Index>(all.size());
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 1.0), v = Eigen::VectorXd::Zero(n);
+  ParticleSet moved = all;
+  shift_particles(active.particles, pairs, active, law, 1.0, 0.01, u, v, moved);
+  const auto at = [&](double x, double y) {
+    for (std::size_t a = 0; a < all.size(); ++a)
+      if (std::hypot(all.x[a] - x, all.y[a] - y) < 1e-9) return a;
+    return all.size();
+  };
+  const std::size_t right = at(1.1, 1.0), far = at(0.5, 0.5);
+  ASSERT_LT(right, all.size());
+  ASSERT_LT(far, all.size());
+  EXPECT_LT(moved.x[right] - all.x[right], -1e-6) << "the hole's right neighbour moves into it";
+  EXPECT_NEAR(moved.y[right], all.y[right], 1e-12);
+  EXPECT_NEAR(moved.x[far], all.x[far], 1e-12);
+  EXPECT_NEAR(moved.y[far], all.y[far], 1e-12);
+  EXPECT_NEAR((u.array() - 1.0).abs().maxCoeff(), 0.0, 1e-12);
+  EXPECT_NEAR(v.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+}
+
+TEST(MovingParticles, XuShiftingMovesParticlesIntoAHole) { check_shifting_fills_a_hole({0.04, 0.0, 1.3}); }
+TEST(MovingParticles, FickianShiftingMovesParticlesIntoAHole) { check_shifting_fills_a_hole({0.0, 4.0, 1.3}); }
+
+}  // namespace
+}  // namespace eisph

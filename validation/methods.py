@@ -42,23 +42,26 @@ import cavity  # noqa: E402
 CASE_FILE = "cavity/re1000_n60.toml"
 METHODS = {"eisph": (), "lisph": ("solver.method=lisph", "time.courant=1"),
            "wcsph": ("solver.method=wcsph", "time.courant=0.5"),   # wcsph_default_courant
-           "eisph-rest": ("cavity.lid_corners=wall",)}               # the shipped case: corners at rest
+           "eisph-rest": ("cavity.lid_corners=wall",),               # the shipped case: corners at rest
+           "lisph-fickian": ("solver.method=lisph", "time.courant=1", "solver.fickian_shifting=4")}  # Lind et al. 2012
 DEFAULT_METHODS = ("eisph", "lisph", "wcsph")
 PAPER_P = {"eisph": 0.077, "lisph": 0.564}   # the paper's steady l2 of p at Re = 1000 (issue 4)
 PAPER_UV = {"eisph": cavity.PAPER_L2["re1000_n60"]}  # the paper's l2 of u, v against Ghia, EISPH N = 60
 STYLE = {"eisph": dict(color="k", ls="-", lw=1.4), "lisph": dict(color="tab:red", ls="--", lw=1.3),
-         "wcsph": dict(color="tab:blue", ls=":", lw=1.6), "eisph-rest": dict(color="tab:green", ls="-.", lw=1.2)}
+         "wcsph": dict(color="tab:blue", ls=":", lw=1.6), "eisph-rest": dict(color="tab:green", ls="-.", lw=1.2),
+         "lisph-fickian": dict(color="tab:orange", ls="--", lw=1.3)}
 
 
 def case_name(method, corners, t):
     """The run directory's name (the lid-corner runs keep their first names)."""
-    tag = "eisph_rest" if method == "eisph-rest" else method
+    tag = method.replace("-", "_")
     return f"re1000_n60_{tag}_t{t:g}" if corners == "lid" else f"re1000_n60_{tag}_{corners}_t{t:g}"
 
 
 def obtain(args, method):
     """(summary, profiles or None) of one method's run; profiles None if it did not reach T."""
-    sets = (f"cavity.lid_corners={args.corners}", f"time.end={args.time:g}", f"output.snapshot_interval={args.time:g}")
+    sets = (f"cavity.lid_corners={args.corners}", f"time.end={args.time:g}", f"output.snapshot_interval={args.time:g}",
+            "output.profile_times=[28]" if args.time > 28 else f"output.profile_times=[{args.time:g}]")
     if not method.startswith("eisph"):
         sets += ("time.steady_tolerance=0",)  # moving particles never meet 1e-5: run to T
     name = case_name(method, args.corners, args.time)

@@ -187,6 +187,9 @@ struct CaseConfig {
     // lisph: particle shifting of Xu, Stansby & Laurence (2009), coefficient C
     // in dr_a = C U_max dt sum_b (rbar_a/r_ab)^2 n_ab, >= 0 (0: off)
     double particle_shifting = 0.04;
+    // lisph: Fickian shifting (Lind et al. 2012) instead, when > 0: A in
+    // dr_a = -A h |u_a| dt grad C_a (Skillen et al. 2013), >= 0 (0: Xu's law above)
+    double fickian_shifting = 0;
     // wcsph: delta-SPH density diffusion (Molteni & Colagrossi 2009), delta >= 0 (0: off)
     double delta_sph = 0.1;
     // wcsph: Monaghan (1992) artificial viscosity alpha, >= 0 (0: off)

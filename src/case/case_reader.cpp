@@ -377,6 +377,8 @@ std::vector<KeyDescriptor> make_case_keys() {
       real_key("solver.tolerance", Interval::open(0, 1), member(&C::solver, &C::Solver::tolerance)),
       real_key("solver.particle_shifting", Interval::at_least(0),
                member(&C::solver, &C::Solver::particle_shifting)),
+      real_key("solver.fickian_shifting", Interval::at_least(0),
+               member(&C::solver, &C::Solver::fickian_shifting)),
       real_key("solver.delta_sph", Interval::at_least(0), member(&C::solver, &C::Solver::delta_sph)),
       real_key("solver.artificial_viscosity", Interval::at_least(0),
                member(&C::solver, &C::Solver::artificial_viscosity)),

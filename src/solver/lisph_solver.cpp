@@ -121,7 +121,7 @@ StepResult LisphSolver::step() {
     particles_.y[b] = y_n[a] + 0.5 * dt_ * (v[e] + v_new[e]);
   }
   // 5b. Particle shifting (moving_particles.hpp), with the pairs at x*.
-  shift_particles(ps, op.pairs, active, config_.solver.particle_shifting, result.max_speed, dt_, u_new, v_new, particles_);
+  shift_particles(ps, op.pairs, active, {config_.solver.particle_shifting, config_.solver.fickian_shifting, config_.kernel.h_over_dx}, result.max_speed, dt_, u_new, v_new, particles_);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);

@@ -82,10 +82,11 @@ std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in
   return lost;
 }
 
-void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, double coefficient,
+void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, Shifting law,
                      double max_speed, double dt, Eigen::VectorXd& u, Eigen::VectorXd& v, ParticleSet& all) {
-  const double alpha = coefficient * max_speed * dt;
-  if (!(alpha > 0)) return;
+  const bool fickian = law.fickian > 0;
+  const double alpha = law.xu * max_speed * dt;
+  if (!fickian && !(alpha > 0)) return;
   const Eigen::VectorXd u0 = u, v0 = v;  // the gradients see the unshifted field
   for (std::size_t a = 0; a < ps.size(); ++a) {
     if (ps.kind[a] != ParticleKind::fluid || pairs.offset[a + 1] == pairs.offset[a]) continue;
@@ -93,7 +94,7 @@ void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const A
     double rbar = 0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) rbar += pairs.r[k];
     rbar /= static_cast<double>(pairs.offset[a + 1] - pairs.offset[a]);
-    double sx = 0, sy = 0, dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
+    double sx = 0, sy = 0, cx = 0, cy = 0, dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
       const double r = std::max(pairs.r[k], 1e-3 * rbar);  // coincident particles: pushed apart, not by 1/0
       const double f = rbar * rbar / (r * r * r);
@@ -101,11 +102,14 @@ void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const A
       sy += f * pairs.ry[k];
       const auto b = static_cast<std::size_t>(pairs.neighbour[k]);
       const auto eb = static_cast<Eigen::Index>(b);
+      cx += ps.volume[b] * pairs.gx[k], cy += ps.volume[b] * pairs.gy[k];  // grad C
       const double du = ps.volume[b] * (u0[eb] - u0[e]), dv = ps.volume[b] * (v0[eb] - v0[e]);
       dudx += du * pairs.gx[k], dudy += du * pairs.gy[k];
       dvdx += dv * pairs.gx[k], dvdy += dv * pairs.gy[k];
     }
-    const double dx = alpha * sx, dy = alpha * sy;
+    const double diffusion =
+        fickian ? law.fickian * smoothing_length(ps, a, law.h_over_dx) * std::hypot(u0[e], v0[e]) * dt : 0.0;
+    const double dx = fickian ? -diffusion * cx : alpha * sx, dy = fickian ? -diffusion * cy : alpha * sy;
     const auto b = static_cast<std::size_t>(active.index[a]);
     all.x[b] = wrap_periodic(ps, all.x[b] + dx);
     all.y[b] += dy;

@@ -57,7 +57,16 @@ std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in
 // These are Xu et al.'s eqs. 35 and 34 as PySPH implements them (its
 // SimpleShift, default C = 0.04 as here, and CorrectVelocities), against
 // which this was checked; the paper's own text was not at hand.
-void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, double coefficient,
+// With fickian > 0 the displacement is instead Fickian (Lind et al. 2012),
+//   dr_a = -A h_a |u_a| dt grad C_a,  grad C_a = sum_b V_b grad_a W_ab,  A = fickian
+// (the diffusion coefficient D = A h |u| dt of Skillen et al. 2013; A = 4 is
+// PySPH's FickianShift default), with the same velocity correction.
+struct Shifting {
+  double xu = 0;       // C of Xu's law (0: off)
+  double fickian = 0;  // A of the Fickian law (> 0: used instead of Xu's)
+  double h_over_dx = 1.2;  // h_a = (h/dx) s_a in the Fickian D
+};
+void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const ActiveSet& active, Shifting law,
                      double max_speed, double dt, Eigen::VectorXd& u, Eigen::VectorXd& v, ParticleSet& all);
 
 // Fluid particles with a wall particle closer than `distance` (from the pairs).
