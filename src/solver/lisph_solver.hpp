@@ -19,7 +19,8 @@
 //   4. projection           u^{n+1} = u* - dt/rho G p^{n+1}
 //   5. positions updated    x^{n+1}_a = x^n_a + dt (u^n_a + u^{n+1}_a)/2   (trapezoidal, C&R 1999 / Lee et al. 2008)
 //   5b. particle shifting   (Xu, Stansby & Laurence 2009; solver.particle_shifting = C,
-//                           default 0.04, 0: off), with the pairs at x*:
+//                           default 0.04, 0: off; or Lind et al. 2012 with
+//                           solver.fickian_shifting = A > 0, moving_particles.hpp), with the pairs at x*:
 //                             dr_a = C U_max dt sum_b (rbar_a / r_ab)^2 x_ab / r_ab,
 //                           rbar_a the mean distance to a's neighbours (all kinds:
 //                           walls and dummies push too); u_a += dr_a . grad u_a
