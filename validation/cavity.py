@@ -85,10 +85,13 @@ def load_references():
     return refs
 
 
-def read_run(run_dir):
-    """Our centreline profiles {"u": (y, u), "v": (x, v), "p": (x, p - p_centre)}."""
-    vert = common.read_profile(run_dir, "vertical_centerline", "y")
-    hor = common.read_profile(run_dir, "horizontal_centerline", "x")
+def read_run(run_dir, suffix=""):
+    """Our centreline profiles {"u": (y, u), "v": (x, v), "p": (x, p - p_centre)}.
+
+    suffix: "_t<T>" for the profiles the run wrote at T (output.profile_times), "" for the last ones.
+    """
+    vert = common.read_profile(run_dir, f"vertical_centerline{suffix}", "y")
+    hor = common.read_profile(run_dir, f"horizontal_centerline{suffix}", "x")
     for name, prof, s in (("vertical", vert, "y"), ("horizontal", hor, "x")):
         if len(prof[s]) < 2 or prof[s][0] > 1e-9 or prof[s][-1] < 1 - 1e-9:
             print(f"warning: {run_dir}: {name} centreline does not span 0..1 "

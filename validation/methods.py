@@ -73,6 +73,10 @@ def obtain(args, method):
     # T reached: the run's last step ends within one dt of it (T need not be a multiple of dt).
     reached = s.get("steady") or s.get("simulated_time", 0) > args.time - s.get("dt", 0) - 1e-9 * args.time
     # A run that stopped early (blew up) is not compared: its profiles are of another time.
+    if args.profiles_at is not None:
+        suffix = f"_t{args.profiles_at:g}"
+        have = (run_dir / "profiles" / f"vertical_centerline{suffix}.csv").is_file()
+        return s, (cavity.read_run(run_dir, suffix) if have else None), failed and s.get("status") not in ("diverged", "failed")
     return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") not in ("diverged", "failed")
 
 
@@ -89,6 +93,9 @@ def main(argv=None):
     parser.add_argument("--time", type=float, default=72.0, help="simulated time T of the comparison (s)")
     parser.add_argument("--corners", choices=("half", "lid", "wall"), default="half",
                         help="cavity.lid_corners of the runs (default: half)")
+    parser.add_argument("--profiles-at", type=float, default=None, metavar="T1",
+                        help="compare the profiles the runs wrote at T1 < T (output.profile_times; the runs "
+                             "write them at 28 s) instead of their last ones")
     parser.add_argument("--against", choices=("references", "eisph"), default="references",
                         help="compare with Ghia and the FV solution (default), or with EISPH at the same time")
     args = parser.parse_args(argv)
@@ -101,6 +108,8 @@ def main(argv=None):
             runs[m] = dict(summary=s, profiles=profiles)
 
     tag = f"{args.time:g}".replace(".", "p")  # file names: 0.3 -> 0p3 (a dot would be read as a suffix)
+    if args.profiles_at is not None:
+        tag += f"_at{args.profiles_at:g}".replace(".", "p")
     corners = {"half": "lid corners at U/2", "lid": "lid corners moving", "wall": "lid corners at rest"}[args.corners]
     if args.against == "eisph":
         if runs.get("eisph", {}).get("profiles") is None:
@@ -137,7 +146,8 @@ def main(argv=None):
                          f"{paper_uv[0]:.3f}, {paper_uv[1]:.3f}" if paper_uv else "-",
                          common.fmt(e.get("fv_u"), ".4f"), common.fmt(e.get("fv_v"), ".4f"),
                          common.fmt(e.get("fv_p"), ".4f"), common.fmt(PAPER_P.get(m.split("-")[0]))] + bookkeeping(s))
-        title = f"Cavity Re = 1000, 60 x 60, {corners}: the three methods at t = {args.time:g} s against Ghia and the FV solution"
+        shown = args.time if args.profiles_at is None else args.profiles_at
+        title = f"Cavity Re = 1000, 60 x 60, {corners}: the three methods at t = {shown:g} s against Ghia and the FV solution"
         notes = ["l2 u, v Ghia: against Ghia, Ghia & Shin (1982); l2 u, v, p FV: against the 256 x 256 FV solution "
                  "(p: p(x, 0.5) - p(0.5, 0.5)).",
                  "paper: the paper's l2 (u, v against Ghia, EISPH N = 60; p against its fine reference, EISPH and "
