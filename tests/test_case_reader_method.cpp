@@ -59,9 +59,9 @@ TEST_F(CaseReaderMethod, SoundSpeedBelowTenTimesTheReferenceVelocityIsRejected) 
 TEST_F(CaseReaderMethod, ShiftingLawKeys) {
   const CaseConfig d = read_case(write_case(""));
   EXPECT_DOUBLE_EQ(d.solver.particle_shifting, 0.04);
-  EXPECT_DOUBLE_EQ(d.solver.fickian_shifting, 0.0);  // Xu's law unless asked
-  const CaseConfig f = read_case(write_case("[solver]\nmethod = \"lisph\"\nfickian_shifting = 4\n"));
-  EXPECT_DOUBLE_EQ(f.solver.fickian_shifting, 4.0);
+  EXPECT_DOUBLE_EQ(d.solver.fickian_shifting, 4.0);  // the Fickian law unless 0 asks for Xu's
+  const CaseConfig f = read_case(write_case("[solver]\nmethod = \"lisph\"\nfickian_shifting = 0\n"));
+  EXPECT_DOUBLE_EQ(f.solver.fickian_shifting, 0.0);
   EXPECT_NE(error_of_text("[solver]\nfickian_shifting = -1\n").find("solver.fickian_shifting"), std::string::npos);
 }
 

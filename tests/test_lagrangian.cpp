@@ -140,8 +140,9 @@ double max_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { retu
 // LISPH, 20 x 20, Re = 100, C_t = 0.2 as the shipped cavity cases (dt =
 // 4.8e-3 s): 100 steps to t = 0.48. Measured (see the printout): no particle
 // lost (the first is lost at step 108, through the lid near its left corner);
-// rms |D u| L/U after projection 0.31 (max 3.4, at the lid corners), EISPH's on
-// the same case 0.05; centreline velocities within 0.03 U of EISPH's. Bounds:
+// rms |D u| L/U after projection 0.31 (max 5.1, at the lid corners), EISPH's on
+// the same case 0.05; centreline velocities within 0.012 U of EISPH's (0.03 U
+// with Xu's shifting law, the default before the Fickian one). Bounds:
 // no loss; rms divergence < 1 U/L (the approximate projection, L != D G, on a
 // disordered distribution; a regression guard, 3 times the measure);
 // centrelines within 0.1 U (the two runs differ by the projection scheme and
@@ -216,9 +217,10 @@ LongRun long_cavity(SolverMethod method, double courant, double t) {
   return r;
 }
 
-// Measured (Release; the printout): lisph C_t = 1 to t = 10 s (417 steps): none
-// lost, no wall-guard push, max |u| 0.72 U, centrelines within 0.015 U of
-// EISPH's (C_t = 0.2) at the same time. Without particle shifting this run blew
+// Measured (Release; the printout; default Fickian shifting, A = 4): lisph
+// C_t = 1 to t = 10 s (417 steps): none lost, 771 wall-guard pushes, max |u|
+// 0.77 U, centrelines within 0.036 U of EISPH's (C_t = 0.2) at the same time
+// (Xu's law: no push, 0.72 U, 0.015 U). Without particle shifting this run blew
 // up at step 90 (t = 2.2 s). Bounds: no loss; max |u| < 1.5 U (the lid speed
 // plus margin: a blow-up passes 20 U); centrelines within 0.1 U (the short
 // run's bound; 6 times the measure).
@@ -230,8 +232,8 @@ TEST(LagrangianCavityLong, LisphPaperStepRunsToTenSecondsLosesNoParticleAndFollo
 }
 
 // lisph C_t = 0.2 to t = 2 s (417 steps), past the former blow-up (step 277,
-// t = 1.33 s): none lost, 623 wall-guard pushes, max |u| 0.71 U, centrelines
-// within 0.035 U of EISPH's. Bounds as above.
+// t = 1.33 s): none lost, 1592 wall-guard pushes, max |u| 0.89 U, centrelines
+// within 0.027 U of EISPH's (Xu's law: 623 pushes, 0.71 U, 0.035 U). Bounds as above.
 TEST(LagrangianCavityLong, LisphSmallStepRunsPastTheFormerBlowUpLosesNoParticleAndFollowsEisph) {
   const LongRun r = long_cavity(SolverMethod::lisph, 0.2, 2.0);
   EXPECT_EQ(r.lost, 0u);

@@ -3,21 +3,23 @@
 
 Runs cases/cavity/re1000_n60.toml (Re = 1000, 60 x 60) with solver.method =
 eisph, lisph and wcsph to the same simulated time T (--time, default 72 s,
-when EISPH with the same corners is steady), with the lid corner particles
-as --corners says (cavity.lid_corners; default "half": they move at U/2).
-LISPH needs that: with the lid corners at rest (the shipped case file) it
-throws particles out through the lid next to the corners by t ~ 0.3 s,
-whatever the step, the shifting coefficient or the dummy rule (README).
-"eisph-rest" adds EISPH with the corners at rest, the shipped default.
+when EISPH is steady), with the lid corner particles as --corners says
+(cavity.lid_corners; default "wall", at rest as the case file has them;
+"half" moves them at U/2, "lid" with the lid). lisph uses its default
+Fickian shifting; "lisph-xu" runs it with Xu et al.'s law instead, which
+with resting corners throws particles out through the lid by t ~ 0.3 s and
+with the other corners blows up at t ~ 30-36 s (README). "eisph-rest" adds
+EISPH with the corners at rest whatever --corners says.
 
   --against references (default): the relative l2 of u(0.5, y), v(x, 0.5)
       against Ghia et al. (1982) and, with p(x, 0.5) - p(0.5, 0.5), against
       the fine FV solution, the paper's own (steady) comparison; its l2 of p
       is 0.077 for EISPH and 0.564 for LISPH.
   --against eisph: the Lagrangian profiles against EISPH's at the same
-      time T, for short (transient) comparisons, e.g. --time 2 --corners lid.
+      time T, for short (transient) comparisons, e.g. --time 2 --corners lid
+  --profiles-at T1: the profiles the runs wrote at T1 < T (they write them at 28 s).
 
-A run that blew up (wcsph at Re = 1000, README) is listed with the time it
+A run that blew up (wcsph at Re = 1000 on 60 x 60, README) is listed with the time it
 reached and no errors. Also the particles lost, the wall guard's pushes,
 steps, wall time and the cost per step. Writes
 <out>/methods_errors_<corners>_t<T>.{csv,md} and <out>/methods_<corners>_t<T>.png (a dot in T
@@ -40,16 +42,16 @@ import common  # noqa: E402
 import cavity  # noqa: E402
 
 CASE_FILE = "cavity/re1000_n60.toml"
-METHODS = {"eisph": (), "lisph": ("solver.method=lisph", "time.courant=1"),
+METHODS = {"eisph": (), "lisph": ("solver.method=lisph", "time.courant=1"),   # Fickian shifting, the default
+           "lisph-xu": ("solver.method=lisph", "time.courant=1", "solver.fickian_shifting=0"),  # Xu et al.'s law
            "wcsph": ("solver.method=wcsph", "time.courant=0.5"),   # wcsph_default_courant
-           "eisph-rest": ("cavity.lid_corners=wall",),               # the shipped case: corners at rest
-           "lisph-fickian": ("solver.method=lisph", "time.courant=1", "solver.fickian_shifting=4")}  # Lind et al. 2012
+           "eisph-rest": ("cavity.lid_corners=wall",)}               # the shipped case: corners at rest
 DEFAULT_METHODS = ("eisph", "lisph", "wcsph")
 PAPER_P = {"eisph": 0.077, "lisph": 0.564}   # the paper's steady l2 of p at Re = 1000 (issue 4)
 PAPER_UV = {"eisph": cavity.PAPER_L2["re1000_n60"]}  # the paper's l2 of u, v against Ghia, EISPH N = 60
 STYLE = {"eisph": dict(color="k", ls="-", lw=1.4), "lisph": dict(color="tab:red", ls="--", lw=1.3),
          "wcsph": dict(color="tab:blue", ls=":", lw=1.6), "eisph-rest": dict(color="tab:green", ls="-.", lw=1.2),
-         "lisph-fickian": dict(color="tab:orange", ls="--", lw=1.3)}
+         "lisph-xu": dict(color="tab:orange", ls="--", lw=1.3)}
 
 
 def case_name(method, corners, t):
@@ -91,8 +93,8 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     common.add_common_arguments(parser, DEFAULT_METHODS)
     parser.add_argument("--time", type=float, default=72.0, help="simulated time T of the comparison (s)")
-    parser.add_argument("--corners", choices=("half", "lid", "wall"), default="half",
-                        help="cavity.lid_corners of the runs (default: half)")
+    parser.add_argument("--corners", choices=("half", "lid", "wall"), default="wall",
+                        help="cavity.lid_corners of the runs (default: wall, the shipped case's resting corners)")
     parser.add_argument("--profiles-at", type=float, default=None, metavar="T1",
                         help="compare the profiles the runs wrote at T1 < T (output.profile_times; the runs "
                              "write them at 28 s) instead of their last ones")

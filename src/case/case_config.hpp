@@ -188,8 +188,10 @@ struct CaseConfig {
     // in dr_a = C U_max dt sum_b (rbar_a/r_ab)^2 n_ab, >= 0 (0: off)
     double particle_shifting = 0.04;
     // lisph: Fickian shifting (Lind et al. 2012) instead, when > 0: A in
-    // dr_a = -A h |u_a| dt grad C_a (Skillen et al. 2013), >= 0 (0: Xu's law above)
-    double fickian_shifting = 0;
+    // dr_a = -A h |u_a| dt grad C_a (Skillen et al. 2013), >= 0 (0: Xu's law
+    // above). Default 4 (PySPH's): the only law with which lisph runs the
+    // Re = 1000, 60 x 60 cavity with resting lid corners (README).
+    double fickian_shifting = 4;
     // wcsph: delta-SPH density diffusion (Molteni & Colagrossi 2009), delta >= 0 (0: off)
     double delta_sph = 0.1;
     // wcsph: Monaghan (1992) artificial viscosity alpha, >= 0 (0: off)
