@@ -18,13 +18,15 @@
 //                           to 0.39 U in the first step of the 20 x 20 cavity, against 0.065 U)
 //   4. projection           u^{n+1} = u* - dt/rho G p^{n+1}
 //   5. positions updated    x^{n+1}_a = x^n_a + dt (u^n_a + u^{n+1}_a)/2   (trapezoidal, C&R 1999 / Lee et al. 2008)
-//   5b. particle shifting   (Xu, Stansby & Laurence 2009; solver.particle_shifting = C,
-//                           default 0.04, 0: off; or Lind et al. 2012 with
-//                           solver.fickian_shifting = A > 0, moving_particles.hpp), with the pairs at x*:
+//   5b. particle shifting   with the pairs at x* (moving_particles.hpp): by default
+//                           Fickian (Lind et al. 2012; solver.fickian_shifting = A = 4),
+//                             dr_a = -A h |u_a| dt sum_b V_b grad_a W_ab;
+//                           with A = 0, Xu, Stansby & Laurence (2009) (solver.particle_shifting
+//                           = C, default 0.04, 0: off),
 //                             dr_a = C U_max dt sum_b (rbar_a / r_ab)^2 x_ab / r_ab,
 //                           rbar_a the mean distance to a's neighbours (all kinds:
-//                           walls and dummies push too); u_a += dr_a . grad u_a
-//                           (the difference gradient D at x*, Xu et al.'s Taylor correction)
+//                           walls and dummies push too); then u_a += dr_a . grad u_a
+//                           (the difference gradient at x*, Xu et al.'s Taylor correction)
 //   6. fluid particles outside the fluid region are taken out (moving_particles.hpp).
 //
 // Why the shifting (measured, 20 x 20 cavity, Re = 100; wall guard as fixed
@@ -38,16 +40,19 @@
 // centreline velocities within 0.015 U of EISPH's at t = 10 (C_t = 1) and
 // 0.035 U at t = 2 (C_t = 0.2) (tests/test_lagrangian.cpp); the wall guard
 // acted 4673 times in 2083 steps at C_t = 0.2, never at C_t = 1.
-// Still unstable: the 60 x 60 cavity at Re = 1000, C_t = 1, with the lid
-// corners at rest (the case file's choice): from t ~ 0.3 s particles next to
-// the top-left corner, sucked into it by its low pressure, move into the side
-// wall at ~0.7 U and bunch (0.35 dx apart); a velocity spike (2-5 U) throws
-// them out through the lid, 1.6-2.5 dx above it, beyond the wall guard's
-// reach (2 spacings). Not cured by: C_t = 0.5, the copy dummy rule, shifting
-// C = 0.1 (397 lost by t = 0.32 s) or a shifting step capped at 0.05-0.1 dx,
-// a wall guard that reflects instead of placing at c s (1,330 lost by t =
-// 0.85 s). Cured enough by cavity.lid_corners = "half" (corner particles at
-// U/2): 13 lost, all by t = 18.2 s, none after, to t = 72 s (README).
+// The 60 x 60 cavity at Re = 1000, C_t = 1, lid corners at rest (the case
+// file's), with Xu's law: from t ~ 0.3 s particles next to the top-left
+// corner, sucked into it by its low pressure, move into the side wall at
+// ~0.7 U and bunch (0.35 dx apart); a velocity spike (2-5 U) throws them out
+// through the lid, 1.6-2.5 dx above it, beyond the wall guard's reach (2
+// spacings); blown up at t = 1.36 s. Not cured by C_t = 0.5, the copy dummy
+// rule, C = 0.1 (397 lost by t = 0.32 s), a shift capped at 0.05-0.1 dx, a
+// wall guard that reflects instead of placing at c s (1,330 lost by 0.85 s);
+// lid_corners "half" and "lid" reached t = 29.3 and 35.8 s. The Fickian law
+// (solver.fickian_shifting = 4, the default since): to t = 72 s, none lost,
+// 155,649 wall-guard pushes in 9,000 steps; l2 of p against the FV solution
+// 0.845 against EISPH's 0.107 (README). On the 20 x 20 cavity it also keeps
+// every particle (tests/test_lagrangian.cpp).
 // The position update (steps 0 and 5) is the predictor-corrector of
 // Cummins & Rudman's algorithm as Lee et al. (2008) use it, cited from memory:
 // to be checked against the papers' text, which was not at hand.
