@@ -96,7 +96,7 @@ void shift_particles(const ParticleSet& ps, const NeighbourPairs& pairs, const A
     rbar /= static_cast<double>(pairs.offset[a + 1] - pairs.offset[a]);
     double sx = 0, sy = 0, cx = 0, cy = 0, dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
-      const double r = std::max(pairs.r[k], 1e-3 * rbar);  // coincident particles: pushed apart, not by 1/0
+      const double r = std::max(pairs.r[k], 1e-3 * rbar);  // coincident particles (x_ab = 0): no 0/0
       const double f = rbar * rbar / (r * r * r);
       sx += f * pairs.rx[k];
       sy += f * pairs.ry[k];
