@@ -28,7 +28,7 @@ LagrangianSolver::LagrangianSolver(const CaseConfig& config, DomainTest in_domai
 }
 
 void LagrangianSolver::finish_setup() {
-  setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start_).count();
+  setup_seconds_ = seconds_since(setup_start_);
 }
 
 void LagrangianSolver::set_state(FlowState state) {

@@ -51,11 +51,7 @@ StepResult LisphSolver::step() {
   std::size_t alone = 0;
   for (std::size_t a = 0; a < ps.size(); ++a) {
     if (ps.kind[a] != ParticleKind::fluid || op.pairs.offset[a + 1] > op.pairs.offset[a]) continue;
-    const auto b = static_cast<std::size_t>(active.index[a]);
-    inactive_[b] = true;
-    const auto e = static_cast<Eigen::Index>(b);
-    state_.u[e] = state_.v[e] = state_.p[e] = 0.0;
-    loss_.last_lost_x = ps.x[a], loss_.last_lost_y = ps.y[a], loss_.last_lost_time = state_.time;
+    take_out_particle(static_cast<std::size_t>(active.index[a]), ps.x[a], ps.y[a], inactive_, state_, loss_);
     ++alone;
   }
   if (alone > 0) {
@@ -121,7 +117,8 @@ StepResult LisphSolver::step() {
     particles_.y[b] = y_n[a] + 0.5 * dt_ * (v[e] + v_new[e]);
   }
   // 5b. Particle shifting (moving_particles.hpp), with the pairs at x*.
-  shift_particles(ps, op.pairs, active, {config_.solver.particle_shifting, config_.solver.fickian_shifting, config_.kernel.h_over_dx}, result.max_speed, dt_, u_new, v_new, particles_);
+  const Shifting law{config_.solver.particle_shifting, config_.solver.fickian_shifting, config_.kernel.h_over_dx};
+  shift_particles(ps, op.pairs, active, law, result.max_speed, dt_, u_new, v_new, particles_);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);

@@ -65,17 +65,22 @@ FlowState initial_flow_state(const ParticleSet& particles) {
   return state;
 }
 
+void take_out_particle(std::size_t a, double x, double y, std::vector<bool>& inactive, FlowState& state,
+                       ParticleLoss& loss) {
+  inactive[a] = true;
+  const auto e = static_cast<Eigen::Index>(a);
+  state.u[e] = state.v[e] = state.p[e] = 0.0;
+  loss.last_lost_x = x;
+  loss.last_lost_y = y;
+  loss.last_lost_time = state.time;
+}
+
 std::size_t take_out_lost_particles(const ParticleSet& all, const DomainTest& in_domain,
                                     std::vector<bool>& inactive, FlowState& state, ParticleLoss& loss) {
   std::size_t lost = 0;
   for (std::size_t a = 0; a < all.size(); ++a) {
     if (all.kind[a] != ParticleKind::fluid || inactive[a] || in_domain(all.x[a], all.y[a])) continue;
-    inactive[a] = true;
-    const auto e = static_cast<Eigen::Index>(a);
-    state.u[e] = state.v[e] = state.p[e] = 0.0;
-    loss.last_lost_x = all.x[a];
-    loss.last_lost_y = all.y[a];
-    loss.last_lost_time = state.time;
+    take_out_particle(a, all.x[a], all.y[a], inactive, state, loss);
     ++lost;
   }
   loss.crossed_wall += lost;

@@ -39,6 +39,12 @@ void scatter(const Eigen::VectorXd& active_values, const ActiveSet& active, Eige
 // Periodic x: a position taken back into [x_origin, x_origin + period_x).
 double wrap_periodic(const ParticleSet& particles, double x);
 
+// Takes particle a of the full set out of the equations: marks it inactive,
+// zeroes its u, v, p and records (x, y) and the state's time in loss.last_lost_*
+// (the caller counts it as crossed_wall or isolated).
+void take_out_particle(std::size_t a, double x, double y, std::vector<bool>& inactive, FlowState& state,
+                       ParticleLoss& loss);
+
 // Marks the active fluid particles outside the domain inactive and zeroes
 // their u, v, p; counts them in loss.crossed_wall and records the last one's
 // place and the state's time in loss.last_lost_*; returns how many it marked.
