@@ -224,12 +224,13 @@ def parse_simple_log(log):
     return rec
 
 
-def eisph_provenance(wall_seconds):
-    """Which eisph was run: the repository's commit (and whether src/ had uncommitted changes), build/eisph's time stamp."""
+def eisph_provenance(a):
+    """Which eisph was run: build/eisph's sha256 and time stamp when the run started (from the shell script),
+    whether it was replaced during the run (a rebuild; the run keeps the file it started with), the
+    repository's commit and how many files under src/ had uncommitted changes."""
     import datetime
     import hashlib
     import subprocess
-    import time
     repo = BENCH.parent
     out = {}
     try:
@@ -237,16 +238,17 @@ def eisph_provenance(wall_seconds):
                                          text=True, check=True).stdout.strip()
         changed = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--", "src", "CMakeLists.txt"],
                                  capture_output=True, text=True, check=True).stdout.splitlines()
-        out["src_uncommitted_changes"] = len(changed)
+        out["src_uncommitted_files"] = len(changed)
     except (OSError, subprocess.CalledProcessError):
         pass
+    if a.binary_sha256:
+        out["binary_sha256"] = a.binary_sha256[:16]
+    if a.binary_mtime:
+        out["binary_mtime"] = datetime.datetime.fromtimestamp(float(a.binary_mtime)).isoformat(timespec="seconds")
     exe = repo / "build" / "eisph"
-    if exe.is_file():
-        st = exe.stat()
-        out["binary_mtime"] = datetime.datetime.fromtimestamp(st.st_mtime).isoformat(timespec="seconds")
-        out["binary_sha256"] = hashlib.sha256(exe.read_bytes()).hexdigest()[:16]
-        if wall_seconds is not None and st.st_mtime > time.time() - wall_seconds:
-            out["binary_rebuilt_during_run"] = True
+    if a.binary_sha256 and exe.is_file():
+        now = hashlib.sha256(exe.read_bytes()).hexdigest()
+        out["binary_replaced_during_run"] = now[:16] != a.binary_sha256[:16]
     return out
 
 
@@ -267,7 +269,7 @@ def cmd_record(a):
         elif a.code == "simpleFoam":
             rec.update(parse_simple_log(a.log))
         elif a.code == "eisph":
-            rec.update(eisph_provenance(rec.get("wall_seconds")))
+            rec.update(eisph_provenance(a))
             s = common.read_summary(d)
             rec.update(steps=s.get("steps"), status=s.get("status"), steady=bool(s.get("steady")),
                        steady_time=s.get("steady_time"), steady_step=s.get("steady_step"),
@@ -421,6 +423,13 @@ def cmd_report(a):
         "eisph runs its shipped case files cases/cavity/re1000_n{N}.toml"
         + (f" with --set {' --set '.join(sets)}." if sets else " unchanged."),
     ]
+    for res in results:
+        if res["code"] == "eisph" and res.get("git_head"):
+            notes.append(f"eisph N = {res['n']}: build/eisph sha256 {res.get('binary_sha256', '?')} "
+                         f"(built {res.get('binary_mtime', '?')}), repository at {res['git_head']} with "
+                         f"{res.get('src_uncommitted_files', '?')} uncommitted files under src/"
+                         + ("; the binary was rebuilt during the run (the run kept the one it started with)"
+                            if res.get("binary_replaced_during_run") else "") + ".")
     notes += simple_notes
     for res in results:
         prof = res.get("profiling") if res["code"] == "icoFoam" else None
@@ -431,9 +440,13 @@ def cmd_report(a):
     ovh = out / "overhead.json"
     if ovh.is_file():
         o = json.loads(ovh.read_text())
-        notes.append(f"Overhead of the stopping function objects (icoFoam N = {o['n']}, {o['steps']} steps, fastest of "
-                     f"{o.get('repeats', 1)} runs each): {o['cpu_with']:.2f} CPU s with, {o['cpu_without']:.2f} s "
-                     f"without, {o['overhead_percent']:+.1f} % ({o['overhead_ms_per_step']:.2f} ms per step).")
+        spread = lambda v: 100 * (max(v) / min(v) - 1)
+        notes.append(f"Whole runs with and without the stopping function objects (--overhead: icoFoam N = {o['n']}, "
+                     f"{o['steps']} steps, {o.get('repeats', 1)} alternating pairs): with "
+                     f"{', '.join(f'{x:.2f}' for x in o['cpu_with_all'])} CPU s, without "
+                     f"{', '.join(f'{x:.2f}' for x in o['cpu_without_all'])} s; fastest {o['overhead_percent']:+.1f} %, "
+                     f"but identical runs spread by up to {max(spread(o['cpu_with_all']), spread(o['cpu_without_all'])):.0f} %, "
+                     "so the profiler's figure above is the measure.")
     if missing:
         notes.append("No results for: " + ", ".join(missing) + ".")
     title = "eisph against OpenFOAM v1912: lid-driven cavity, Re = 1000"
@@ -525,6 +538,8 @@ def main(argv=None):
     r.add_argument("--nproc", type=int)
     r.add_argument("--command", default="")
     r.add_argument("--set", action="append", default=[])
+    r.add_argument("--binary-sha256", default="", help="eisph: sha256 of build/eisph when the run started")
+    r.add_argument("--binary-mtime", default="", help="eisph: its modification time (seconds since the epoch)")
     p = sub.add_parser("report", help="the comparison table")
     p.add_argument("--out", required=True)
     p.add_argument("--n", default="60,110")

@@ -113,19 +113,25 @@ fi
 # --- timed runs ---------------------------------------------------------------------
 FAILED=()
 NPROC="$(nproc)"
+EISPH_SHA=""
+EISPH_MTIME=""
 
 # timed CODE N DIR LOG CMD...: runs CMD in DIR under /usr/bin/time, stdout+stderr to LOG
 # (echoed for eisph), records DIR/run.json; returns the command's exit status.
 timed() {
   local code="$1" n="$2" dir="$3" log="$4"; shift 4
   local before after rc=0
+  if [ "$code" = eisph ]; then   # which binary this run uses (others may rebuild build/ meanwhile)
+    EISPH_SHA="$(sha256sum "$REPO/build/eisph" | cut -d' ' -f1)"
+    EISPH_MTIME="$(stat -c %Y "$REPO/build/eisph")"
+  fi
   before="$(uptime)"
   echo "  load before: $before  (nproc $NPROC)"
   echo "  \$ $*"
   if [ "$code" = eisph ]; then
-    # eisph: its log lines to the terminal and LOG, its progress bar (stderr) to the terminal
+    # eisph: its output and progress (stderr, then a pipe: progress lines, no bar) to the terminal and LOG
     set +e
-    (cd "$dir" && /usr/bin/time -f '%U %S %e' -o "$dir/time.txt" "$@") | tee "$log"
+    (cd "$dir" && /usr/bin/time -f '%U %S %e' -o "$dir/time.txt" "$@" 2>&1) | tee "$log"
     rc="${PIPESTATUS[0]}"
     set -e
   else
@@ -136,6 +142,7 @@ timed() {
   local extra=()
   if [ "$code" = eisph ]; then
     for kv in "${EISPH_SETS[@]}"; do extra+=(--set "$kv"); done
+    extra+=(--binary-sha256 "$EISPH_SHA" --binary-mtime "$EISPH_MTIME")
   fi
   "$PY" "$HELPER" record --dir "$dir" --code "$code" --n "$n" --time-file "$dir/time.txt" --log "$log" \
     --rc "$rc" --load-before "$before" --load-after "$after" --nproc "$NPROC" --command "$*" "${extra[@]}"
