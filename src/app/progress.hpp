@@ -15,6 +15,9 @@ struct StepReport {
   double steady_tolerance = 0;     // 0: no steady stop
   int pressure_iterations = 0;     // 0 for a direct solve
   double pressure_residual = 0;    // relative residual of the pressure solve
+  int momentum_iterations = -1;    // semi-implicit momentum: Krylov iterations (-1: explicit)
+  double momentum_residual = 0;
+  double cfl = 0;                  // steady mode: the pseudo-time Courant number (0: not shown)
   std::string monitor;             // more to log (mass balance, forces): a line of its own when set
 };
 

@@ -181,7 +181,7 @@ class CaseRun {
                    [](ParticleKind k) { return static_cast<int>(k); });
     for (const auto& line : config.output.lines) probes_.push_back(make_line(solver_, domain_, line));
     while (next_profile_time_ < config.output.profile_times.size() &&
-           config.output.profile_times[next_profile_time_] < solver_.state().time + 0.5 * solver_.dt())
+           config.output.profile_times[next_profile_time_] < solver_.state().time + 1e-9 * config.time.end)
       ++next_profile_time_;  // a restart: times already passed
   }
 
@@ -227,12 +227,16 @@ class CaseRun {
     report.end_time = c.time.end;
     report.steady_tolerance = c.time.steady_tolerance;
     if (restart_step_ < 0) monitor(solver_.state(), report);  // the t = 0 row
-    // Stop when the next step would pass the end time by more than half a step.
-    while (solver_.state().time + 0.5 * solver_.dt() < c.time.end) {
+    // Transient: until the end time, each step landing on the next output
+    // time it would pass. Steady: pseudo-time steps until the residual is
+    // below the tolerance (or time.max_steps).
+    const bool steady_mode = c.time.mode == TimeMode::steady;
+    const auto time_left = [&] { return steady_mode ? std::numeric_limits<double>::infinity() : c.time.end - solver_.state().time; };
+    while (time_left() > 1e-9 * c.time.end && (c.time.max_steps == 0 || solver_.state().step < c.time.max_steps)) {
       last_good = solver_.state();
       StepResult r;
       try {
-        r = solver_.step();
+        r = solver_.step(next_landing_time() - solver_.state().time);
       } catch (const std::runtime_error& e) {  // e.g. a singular pressure matrix on moving particles
         progress.message(fmt::format("eisph: step {} failed: {}. Wrote the last good state (step {}) to {}.",
                                      last_good.step + 1, e.what(), last_good.step, (out_ / "fields").string()));
@@ -248,6 +252,11 @@ class CaseRun {
       report.steady_residual = r.steady_residual;
       report.pressure_iterations = r.poisson.iterations;
       report.pressure_residual = r.poisson.residual;
+      if (c.solver.method == SolverMethod::eisph && c.solver.momentum == MomentumScheme::semi_implicit) {
+        report.momentum_iterations = r.momentum.iterations;
+        report.momentum_residual = r.momentum.residual;
+      }
+      if (c.time.mode == TimeMode::steady) report.cfl = r.cfl;
       record(r);
       if (!std::isfinite(r.max_speed) || !std::isfinite(r.steady_residual) || r.max_speed > blowup_speed) {
         progress.log_line(report);
@@ -433,10 +442,20 @@ class CaseRun {
     return std::find(bodies.begin(), bodies.end(), group) != bodies.end();
   }
 
-  // Profiles at the case's output.profile_times (the first step at or past each).
+  // The next time a step must land on: the next profile time, else the end
+  // time (transient runs; steady: none).
+  double next_landing_time() const {
+    if (config_.time.mode == TimeMode::steady) return std::numeric_limits<double>::infinity();
+    const auto& times = config_.output.profile_times;
+    if (next_profile_time_ < times.size() && times[next_profile_time_] < config_.time.end) return times[next_profile_time_];
+    return config_.time.end;
+  }
+
+  // Profiles at the case's output.profile_times (steps land on them; a
+  // solver with a fixed step may pass one by less than a step).
   void write_timed_profiles(const FlowState& s) {
     const auto& times = config_.output.profile_times;
-    while (next_profile_time_ < times.size() && s.time >= times[next_profile_time_] - 0.5 * solver_.dt()) {
+    while (next_profile_time_ < times.size() && s.time >= times[next_profile_time_] - 1e-9 * config_.time.end) {
       write_profiles(s, fmt::format("_t{:g}", times[next_profile_time_]));
       ++next_profile_time_;
     }

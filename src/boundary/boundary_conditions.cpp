@@ -191,6 +191,38 @@ BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVeloci
   for (std::size_t k = 0; k < unknown_particle_.size(); ++k) t.emplace_back(static_cast<int>(k), unknown_particle_[k], 1.0);
   restriction_.resize(cols, rows);
   restriction_.setFromTriplets(t.begin(), t.end());
+
+  // u = E u_M + g. R (dummy_velocity_) refers to non-dummy particles only:
+  // a momentum particle's weight goes to E, a prescribed one's to g.
+  std::vector<int> momentum_of(n, -1);
+  for (std::size_t a = 0; a < n; ++a)
+    if (particles.kind[a] == ParticleKind::fluid || particles.kind[a] == ParticleKind::outlet) {
+      momentum_of[a] = static_cast<int>(momentum_particle_.size());
+      momentum_particle_.push_back(static_cast<int>(a));
+    }
+  velocity_offset_u_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  velocity_offset_v_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < prescribed_.size(); ++k) {
+    velocity_offset_u_[prescribed_[k]] = prescribed_u_[k];
+    velocity_offset_v_[prescribed_[k]] = prescribed_v_[k];
+  }
+  Triplets e;
+  for (std::size_t a = 0; a < n; ++a)
+    if (momentum_of[a] >= 0) e.emplace_back(static_cast<int>(a), momentum_of[a], 1.0);
+  for (Eigen::Index k = 0; k < dummy_velocity_.outerSize(); ++k) {
+    const int d = dummy_[static_cast<std::size_t>(k)];
+    double gu = 0, gv = 0;
+    for (SparseMatrix::InnerIterator it(dummy_velocity_, k); it; ++it) {
+      const auto j = static_cast<std::size_t>(it.col());
+      if (momentum_of[j] >= 0) e.emplace_back(d, momentum_of[j], it.value());
+      gu += it.value() * velocity_offset_u_[it.col()];
+      gv += it.value() * velocity_offset_v_[it.col()];
+    }
+    velocity_offset_u_[d] = gu;
+    velocity_offset_v_[d] = gv;
+  }
+  velocity_prolongation_.resize(rows, static_cast<Eigen::Index>(momentum_particle_.size()));
+  velocity_prolongation_.setFromTriplets(e.begin(), e.end());
 }
 
 template <bool homogeneous>

@@ -68,6 +68,20 @@ class BoundaryConditions {
   // True when an outlet fixes the pressure level (the Poisson matrix is nonsingular).
   bool has_outlet() const { return has_outlet_; }
 
+  // The velocity as an implicit momentum solve sees it: the momentum
+  // equation is solved on the "momentum particles" (fluid and outlet), and
+  // every particle's velocity component is then
+  //   u = E u_M + g
+  // E (particles x momentum particles): 1 on the momentum particles
+  // themselves, the dummy rule's weights on the dummies (walls and inlets
+  // folded out); g: the prescribed velocities of walls and inlets and what
+  // the dummies take from them (one per component: g_u, g_v). So applying
+  // E, g is apply_velocity() written as a matrix.
+  const std::vector<int>& momentum_particles() const { return momentum_particle_; }
+  const SparseMatrix& velocity_prolongation() const { return velocity_prolongation_; }
+  const Eigen::VectorXd& velocity_offset_u() const { return velocity_offset_u_; }
+  const Eigen::VectorXd& velocity_offset_v() const { return velocity_offset_v_; }
+
   // Walls and inlets get their prescribed velocity, then dummies their rule's value.
   void apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
   // The same rules for a velocity correction: prescribed velocities 0.
@@ -92,6 +106,9 @@ class BoundaryConditions {
   std::vector<int> unknown_particle_, unknown_of_;
   SparseMatrix prolongation_, restriction_;
   Eigen::VectorXd pressure_offset_;
+  std::vector<int> momentum_particle_;
+  SparseMatrix velocity_prolongation_;
+  Eigen::VectorXd velocity_offset_u_, velocity_offset_v_;
   bool has_outlet_ = false;
   std::size_t interpolated_mirrors_ = 0, mirror_voids_ = 0;
   mutable Eigen::VectorXd work_;

@@ -94,6 +94,37 @@ constexpr const char* to_string(PressureSolver s) {
   return "?";
 }
 
+// How the predictor advances the momentum equation (solver.momentum).
+enum class MomentumScheme {
+  explicit_predictor,  // u* = u^n + dt [nu L u^n - D(u^n u^n) + F] (the paper's; dt from eq. 22)
+  semi_implicit,       // viscosity and convection at the new level, the convection
+                       // linearised about the latest velocity (solver/implicit_momentum.hpp)
+};
+constexpr const char* to_string(MomentumScheme m) {
+  return m == MomentumScheme::semi_implicit ? "implicit" : "explicit";
+}
+
+// What a run is after (time.mode).
+enum class TimeMode {
+  transient,  // the flow in time, from rest
+  steady,     // the steady state only: pseudo-time steps that grow as the residual falls
+};
+constexpr const char* to_string(TimeMode m) { return m == TimeMode::steady ? "steady" : "transient"; }
+
+// How dt is chosen (time.step).
+enum class TimeStepRule {
+  cfl,   // dt = cfl min_a s_a / |u_a| on the current velocity, adaptive
+  eq22,  // dt = C_t min(0.4 h/U_ref, 0.125 h^2/nu), fixed (the paper's eq. 22)
+};
+constexpr const char* to_string(TimeStepRule r) { return r == TimeStepRule::eq22 ? "eq22" : "cfl"; }
+
+// The time discretisation of the semi-implicit momentum equation (time.scheme).
+enum class TimeScheme {
+  bdf2,   // second order: BDF2 with the convecting velocity extrapolated
+  euler,  // first order: backward Euler, convection linearised about u^n
+};
+constexpr const char* to_string(TimeScheme s) { return s == TimeScheme::euler ? "euler" : "bdf2"; }
+
 // A straight line the run samples u, v, p on ([[output.line]]).
 struct ProfileLine {
   std::string name;  // file name: profiles/<name>.csv
@@ -167,11 +198,23 @@ struct CaseConfig {
     double end = 200.0;              // end time (s): upper bound on the run, > 0
     double steady_tolerance = 1e-5;  // steady when max|du| L/(dt U^2) < this, > 0
                                      // (0 disables the steady stop)
+    TimeMode mode = TimeMode::transient;
+    TimeStepRule step = TimeStepRule::eq22;
+    double cfl = 1.0;                // Courant number per particle spacing of time.step = "cfl", > 0
+    double dt_max = 0;               // upper bound on dt (s), >= 0 (0: none)
+    TimeScheme scheme = TimeScheme::bdf2;
+    double cfl_max = 1e4;            // steady: the largest pseudo-time Courant number
+    int max_steps = 0;               // stop after this many steps, >= 0 (0: no limit)
+    int anderson_depth = 0;          // steady: Anderson acceleration of the pseudo-time steps (0: off)
+    double anderson_mixing = 1.0;
   } time;
 
   // [solver]
   struct Solver {
     SolverMethod method = SolverMethod::eisph;
+    MomentumScheme momentum = MomentumScheme::explicit_predictor;
+    double momentum_tolerance = 1e-8;  // relative residual of the implicit momentum solves, in (0, 1)
+    double pressure_time_factor = 0;   // steady: dt_p = this x the CFL-1 step (0: dt_p = dt)
     // wcsph: speed of sound c (m/s) of the Tait equation; >= 10 U_ref once read
     // (Mach <= 0.1, density variations ~ 1 %); not in the file: 10 U_ref
     double sound_speed = 0;

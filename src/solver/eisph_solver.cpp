@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include "geometry/case_particles.hpp"
@@ -37,12 +41,16 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       force_x_(config.fluid.body_force_x),
       force_y_(config.fluid.body_force_y) {
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
-  dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
+  dt_ = dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
+  t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
   const auto n = static_cast<Eigen::Index>(particles_.size());
   momentum_mask_ = Eigen::VectorXd::Zero(n);
+  spacing_.assign(particles_.size(), std::numeric_limits<double>::infinity());
   for (Eigen::Index a = 0; a < n; ++a) {
-    const ParticleKind k = particles_.kind[static_cast<std::size_t>(a)];
+    const auto ua = static_cast<std::size_t>(a);
+    const ParticleKind k = particles_.kind[ua];
     if (k == ParticleKind::fluid || k == ParticleKind::outlet) momentum_mask_[a] = 1.0;
+    if (k != ParticleKind::dummy) spacing_[ua] = particles_.spacing_of(ua);
   }
   state_.u = Eigen::VectorXd::Zero(n);
   state_.v = Eigen::VectorXd::Zero(n);
@@ -55,15 +63,29 @@ EisphSolver::EisphSolver(const CaseConfig& config)
     if (particles_.kind[static_cast<std::size_t>(unknowns[k])] != ParticleKind::fluid)  // wall or inlet
       wall_rows_[static_cast<Eigen::Index>(k)] = 1.0;
   fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
-  if (config.solver.projection == ProjectionScheme::stabilised) {
-    const double t_ref = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
-    tau_ = config.solver.pressure_stabilisation * t_ref;
-    omega_ = std::min(1.0, dt_ / tau_);
-    // The closed cavity's incompatible part is removed along z = 1 on fluid
-    // rows and dt/t_ref on wall rows: the fluid rows carry 1/dt and the wall
-    // rows do not, so this keeps the steady state free of dt.
-    if (poisson_.singular()) poisson_.set_compatibility_shift(fluid_rows_ + (dt_ / t_ref) * wall_rows_);
+  if (config.solver.projection == ProjectionScheme::stabilised) tau_ = config.solver.pressure_stabilisation * t_ref_;
+  if (config.solver.momentum == MomentumScheme::semi_implicit) {
+    MomentumSolverOptions options;
+    options.tolerance = config.solver.momentum_tolerance;
+    if (const char* e = std::getenv("EISPH_ILU")) {
+      options.incomplete_lu = true;
+      options.ilu_refresh = std::atoi(e);
+      if (const char* d = std::getenv("EISPH_ILU_DROP")) options.drop_tolerance = std::atof(d);
+      if (const char* f = std::getenv("EISPH_ILU_FILL")) options.fill_factor = std::atoi(f);
+    }
+    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, options);
   }
+  cfl_ = config.time.cfl;
+  if (config.time.mode == TimeMode::steady && config.time.anderson_depth > 0) {
+    const auto m = static_cast<Eigen::Index>(boundary_.momentum_particles().size());
+    const auto q = static_cast<Eigen::Index>(unknowns.size());
+    Eigen::VectorXd weights(2 * m + q);
+    weights.head(2 * m).setConstant(1.0 / (u_ref_ * u_ref_));
+    weights.tail(q).setConstant(1.0 / std::pow(rho_ * u_ref_ * u_ref_, 2));
+    anderson_ = std::make_unique<AndersonAcceleration>(config.time.anderson_depth, config.time.anderson_mixing, std::move(weights));
+  }
+  if (config.time.step == TimeStepRule::cfl) dt_ = choose_time_step();
+  set_pressure_time(dt_);
   setup_seconds_ = seconds_since(setup_start_);
 }
 
@@ -71,36 +93,237 @@ void EisphSolver::set_state(FlowState state) {
   if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
     throw std::invalid_argument("EisphSolver::set_state: field sizes do not match the particles");
   state_ = std::move(state);
+  u_prev_.resize(0);  // a restart starts BDF2 again with one Euler step
+  v_prev_.resize(0);
 }
 
-StepResult EisphSolver::step() {
+// The time step. eq22: fixed. cfl: cfl min_a s_a / |u_a| over the particles
+// with equations (walls and inlets included, so a moving lid counts from the
+// first step), never above the step of U_ref (the first steps from rest), and
+// growing by at most 20 % a step (BDF2 with variable steps is stable for
+// ratios below 1 + sqrt 2).
+double EisphSolver::choose_time_step() const {
+  const auto& t = config_.time;
+  if (t.step == TimeStepRule::eq22) return dt_eq22_;
+  double transit = particles_.dx / u_ref_;
+  for (std::size_t a = 0; a < spacing_.size(); ++a) {
+    const double speed = std::hypot(state_.u[static_cast<Eigen::Index>(a)], state_.v[static_cast<Eigen::Index>(a)]);
+    if (std::isfinite(spacing_[a]) && speed * transit > spacing_[a]) transit = spacing_[a] / speed;
+  }
+  double dt = cfl_ * transit;
+  if (config_.solver.momentum == MomentumScheme::explicit_predictor)
+    dt = std::min(dt, config_.time.courant * 0.125 * kernel_.h() * kernel_.h() / nu_);  // eq. 22's viscous bound
+  if (t.mode == TimeMode::transient && dt_planned_ > 0) dt = std::min({dt, 1.2 * dt_planned_, 2.0 * dt_prev_});
+  if (t.dt_max > 0) dt = std::min(dt, t.dt_max);
+  return dt;
+}
+
+// The projection's time dt_p: the stabilisation's relaxation and the closed
+// domain's compatibility direction depend on it.
+void EisphSolver::set_pressure_time(double dt_p) {
+  if (dt_p == dt_p_) return;
+  dt_p_ = dt_p;
+  if (config_.solver.projection != ProjectionScheme::stabilised) return;
+  omega_ = std::min(1.0, dt_p / tau_);
+  // The closed cavity's incompatible part is removed along z = 1 on fluid
+  // rows and dt_p/t_ref on wall rows: the fluid rows carry 1/dt_p and the
+  // wall rows do not, so this keeps the steady state free of dt.
+  if (poisson_.singular()) poisson_.set_compatibility_shift(fluid_rows_ + (dt_p / t_ref_) * wall_rows_);
+}
+
+// Explicit predictor (eqs. 18, 19):
+//   u* = u^n + dt [ nu L u^n - div(u^n u^n) + F ]   (stabilised: - dt/rho G p^n)
+void EisphSolver::explicit_predictor() {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  const bool stabilised = config_.solver.projection == ProjectionScheme::stabilised;
-  StepResult result;
-
-  // 1. Predictor, explicit (eqs. 18, 19):
-  //    u* = u^n + dt [ nu L u^n - div(u^n u^n) + F ]   (stabilised: - dt/rho G p^n)
-  auto start = Clock::now();
   u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
   v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
   if (force_x_ != 0.0) u_star_.array() += dt_ * force_x_;
   if (force_y_ != 0.0) v_star_.array() += dt_ * force_y_;
-  if (stabilised) {
-    grad_px_ = gradient_.x * state_.p;
-    grad_py_ = gradient_.y * state_.p;
+  if (config_.solver.projection == ProjectionScheme::stabilised) {
     u_star_ -= (dt_ / rho_) * grad_px_;
     v_star_ -= (dt_ / rho_) * grad_py_;
   }
   boundary_.apply_velocity(u_star_, v_star_);  // walls and inlets hold theirs; dummies by their rule
+}
+
+// Semi-implicit predictor, BDF2 (variable step, r = dt / dt_prev) or backward Euler:
+//   (a0 u* + a1 u^n + a2 u^{n-1}) / dt = nu L u* - div(w u*) + F   (stabilised: - 1/rho G p^n)
+//   BDF2   a0 = (1 + 2r)/(1 + r), a1 = -(1 + r), a2 = r^2/(1 + r),  w = (1 + r) u^n - r u^{n-1}
+//   Euler  a0 = 1, a1 = -1, a2 = 0,                                  w = u^n
+// The projection then takes the time dt_p = dt / a0 (BDF2: the velocity
+// correction a0/dt (u^{n+1} - u*) = -1/rho G q).
+MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
+  const Eigen::VectorXd& u = state_.u;
+  const Eigen::VectorXd& v = state_.v;
+  const bool bdf2 = config_.time.mode == TimeMode::transient && config_.time.scheme == TimeScheme::bdf2 &&
+                    u_prev_.size() == u.size() && dt_prev_ > 0;
+  double a0 = 1, a1 = -1, a2 = 0;
+  Eigen::VectorXd wx = u, wy = v;
+  if (bdf2) {
+    const double r = dt_ / dt_prev_;
+    a0 = (1 + 2 * r) / (1 + r);
+    a1 = -(1 + r);
+    a2 = r * r / (1 + r);
+    wx = (1 + r) * u - r * u_prev_;
+    wy = (1 + r) * v - r * v_prev_;
+  }
+  static const double local_floor = std::getenv("EISPH_LOCAL_DT") ? std::atof(std::getenv("EISPH_LOCAL_DT")) : -1;
+  Eigen::VectorXd bu, bv;
+  if (config_.time.mode == TimeMode::steady && local_floor > 0) {
+    // local pseudo-time steps dt_a = cfl s_a / max(|u_a|, floor U_ref)
+    Eigen::VectorXd inv_dt(u.size());
+    for (Eigen::Index a = 0; a < u.size(); ++a) {
+      const auto ua = static_cast<std::size_t>(a);
+      const double s_a = std::isfinite(spacing_[ua]) ? spacing_[ua] : particles_.dx;
+      inv_dt[a] = std::max(std::hypot(u[a], v[a]), local_floor * u_ref_) / (cfl_ * s_a);
+    }
+    momentum_->assemble(inv_dt, nu_, wx, wy);
+    bu = inv_dt.cwiseProduct(u);
+    bv = inv_dt.cwiseProduct(v);
+  } else {
+    momentum_->assemble(a0 / dt_, nu_, wx, wy);
+    bu = -(a1 / dt_) * u;
+    bv = -(a1 / dt_) * v;
+  }
+  if (bdf2) {
+    bu -= (a2 / dt_) * u_prev_;
+    bv -= (a2 / dt_) * v_prev_;
+  }
+  if (force_x_ != 0.0) bu.array() += force_x_;
+  if (force_y_ != 0.0) bv.array() += force_y_;
+  if (config_.solver.projection == ProjectionScheme::stabilised) {
+    bu -= grad_px_ / rho_;
+    bv -= grad_py_ / rho_;
+  }
+  u_star_ = u;
+  v_star_ = v;
+  const MomentumSolveStats stats = momentum_->solve(bu, bv, u_star_, v_star_);
+  dt_p = dt_ / a0;
+  if (config_.time.mode == TimeMode::steady && config_.solver.pressure_time_factor > 0) {
+    double transit = particles_.dx / u_ref_;
+    for (std::size_t a = 0; a < spacing_.size(); ++a) {
+      const double speed = std::hypot(u[static_cast<Eigen::Index>(a)], v[static_cast<Eigen::Index>(a)]);
+      if (std::isfinite(spacing_[a]) && speed * transit > spacing_[a]) transit = spacing_[a] / speed;
+    }
+    dt_p = local_floor > 0 ? config_.solver.pressure_time_factor * cfl_ * particles_.dx / u_ref_
+                           : std::min(dt_p, config_.solver.pressure_time_factor * transit);
+  }
+  return stats;
+}
+
+// The residual of the discrete steady momentum equation at the current state,
+//   max_a |nu L u - div(u u) - 1/rho G p + F|_a L_ref / U_ref^2
+// over the momentum particles: what du/dt tends to as a run becomes steady.
+double EisphSolver::steady_equation_residual() const {
+  const Eigen::VectorXd& u = state_.u;
+  const Eigen::VectorXd& v = state_.v;
+  const Eigen::VectorXd ru = nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
+                             (gradient_.x * state_.p) / rho_;
+  const Eigen::VectorXd rv = nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
+                             (gradient_.y * state_.p) / rho_;
+  const Eigen::ArrayXd r = ((ru.array() + force_x_).square() + (rv.array() + force_y_).square()).sqrt() * momentum_mask_.array();
+  Eigen::Index at = 0;
+  const double m = r.maxCoeff(&at);
+  if (std::getenv("EISPH_DEBUG_RESIDUAL") && state_.step % 50 == 0)
+    std::fprintf(stderr, "residual max %.3e at (%.4f, %.4f), rms %.3e\n", m * l_ref_ / (u_ref_ * u_ref_), particles_.x[static_cast<std::size_t>(at)],
+                 particles_.y[static_cast<std::size_t>(at)], std::sqrt(r.square().sum() / momentum_mask_.sum()) * l_ref_ / (u_ref_ * u_ref_));
+  return m * l_ref_ / (u_ref_ * u_ref_);
+}
+
+// The steady mode's unknowns: u and v on the momentum particles, p on the
+// pressure unknowns; every other value follows from the boundary rules.
+Eigen::VectorXd EisphSolver::pack_state() const {
+  const auto& momentum = boundary_.momentum_particles();
+  const auto& unknowns = boundary_.unknown_particles();
+  const auto m = static_cast<Eigen::Index>(momentum.size());
+  Eigen::VectorXd x(2 * m + static_cast<Eigen::Index>(unknowns.size()));
+  for (Eigen::Index i = 0; i < m; ++i) {
+    x[i] = state_.u[momentum[static_cast<std::size_t>(i)]];
+    x[m + i] = state_.v[momentum[static_cast<std::size_t>(i)]];
+  }
+  for (std::size_t k = 0; k < unknowns.size(); ++k) x[2 * m + static_cast<Eigen::Index>(k)] = state_.p[unknowns[k]];
+  return x;
+}
+
+void EisphSolver::unpack_state(const Eigen::VectorXd& x) {
+  const auto m = static_cast<Eigen::Index>(boundary_.momentum_particles().size());
+  const SparseMatrix& E = boundary_.velocity_prolongation();
+  state_.u = E * x.head(m) + boundary_.velocity_offset_u();
+  state_.v = E * x.segment(m, m) + boundary_.velocity_offset_v();
+  state_.p = boundary_.pressure_prolongation() * x.tail(x.size() - 2 * m) + boundary_.pressure_offset();
+}
+
+StepResult EisphSolver::take_step(double max_dt) {
+  static const double newton_below = std::getenv("EISPH_NEWTON_BELOW") ? std::atof(std::getenv("EISPH_NEWTON_BELOW")) : -1;
+  if (config_.time.mode == TimeMode::steady && residual_last_ > 0 && residual_last_ < newton_below) {
+    if (!newton_) {
+      Eigen::VectorXd weights;
+      if (poisson_.singular()) {
+        const auto& unknowns = boundary_.unknown_particles();
+        weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
+        for (std::size_t k = 0; k < unknowns.size(); ++k)
+          if (particles_.kind[static_cast<std::size_t>(unknowns[k])] == ParticleKind::fluid)
+            weights[static_cast<Eigen::Index>(k)] = particles_.volume[static_cast<std::size_t>(unknowns[k])];
+        weights /= weights.sum();
+      }
+      const auto t0 = Clock::now();
+      newton_ = std::make_unique<SteadyNewton>(particles_, laplacian_, divergence_, gradient_, boundary_,
+                                               SteadyEquations{nu_, rho_, tau_, t_ref_, force_x_, force_y_}, weights);
+      std::fprintf(stderr, "newton setup %.3f s\n", seconds_since(t0));
+    }
+    StepResult result;
+    const auto t0 = Clock::now();
+    const double r = newton_->step(state_.u, state_.v, state_.p);
+    std::fprintf(stderr, "newton step: residual before %.3e, J nnz %zu, factor+solve %.3f s, total %.3f s\n", r,
+                 newton_->jacobian_nonzeros(), newton_->factorisation_seconds(), seconds_since(t0));
+    ++state_.step;
+    result.steady_residual = steady_equation_residual();
+    residual_last_ = result.steady_residual;
+    result.dt = dt_;
+    return result;
+  }
+  const Eigen::VectorXd x_before = anderson_ ? pack_state() : Eigen::VectorXd();
+  const Eigen::VectorXd& u = state_.u;
+  const Eigen::VectorXd& v = state_.v;
+  const bool stabilised = config_.solver.projection == ProjectionScheme::stabilised;
+  const bool steady_mode = config_.time.mode == TimeMode::steady;
+  StepResult result;
+  if (state_.step > 0) {
+    if (steady_mode && residual_last_ > 0) {
+      // Switched evolution relaxation: the pseudo-time Courant number grows as
+      // the steady residual falls, cfl = cfl_0 r_0 / r, at most doubling a step.
+      const double target = config_.time.cfl * residual_first_ / residual_last_;
+      cfl_ = std::clamp(target, 0.5 * cfl_, 2 * cfl_);
+      cfl_ = std::clamp(cfl_, config_.time.cfl, config_.time.cfl_max);
+    }
+    dt_ = choose_time_step();
+  }
+  dt_planned_ = dt_;
+  // Landing on max_dt (an output time): the last step before it takes what
+  // is left, or half of it when that is less than two steps (no sliver steps,
+  // whose ratio to the next would upset BDF2).
+  if (max_dt <= dt_ * (1 + 1e-9)) dt_ = max_dt;
+  else if (max_dt < 2 * dt_) dt_ = 0.5 * max_dt;
+
+  // 1. Predictor.
+  auto start = Clock::now();
+  if (stabilised) {
+    grad_px_ = gradient_.x * state_.p;
+    grad_py_ = gradient_.y * state_.p;
+  }
+  double dt_p = dt_;
+  if (momentum_) result.momentum = implicit_predictor(dt_p);
+  else explicit_predictor();
+  set_pressure_time(dt_p);
   times_.predictor += seconds_since(start);
 
   // 2. Pressure Poisson equation on fluid and boundary particles, A q = rhs:
-  //    paper       q = p^{n+1}:        A q = rho/dt D u* - S L p_fixed
+  //    paper       q = p^{n+1}:        A q = rho/dt_p D u* - S L p_fixed
   //    stabilised  q = p^{n+1} - p^n:  see add_stabilised_source()
   start = Clock::now();
-  rhs_ = (rho_ / dt_) * (boundary_.unknown_rows() * (divergence_.x * u_star_ + divergence_.y * v_star_));
-  if (stabilised) add_stabilised_source(rhs_);
+  rhs_ = (rho_ / dt_p) * (boundary_.unknown_rows() * (divergence_.x * u_star_ + divergence_.y * v_star_));
+  if (stabilised) add_stabilised_source(rhs_, dt_p);
   else rhs_ -= fixed_source_;
   times_.poisson_rhs += seconds_since(start);
   start = Clock::now();
@@ -112,22 +335,62 @@ StepResult EisphSolver::step() {
   result.poisson = poisson_.solve(rhs_, q_);
   times_.poisson_solve += seconds_since(start);
 
-  // 3. Projection: u^{n+1} = u* - dt/rho G q, with q on every particle (P q:
+  // 3. Projection: u^{n+1} = u* - dt_p/rho G q, with q on every particle (P q:
   //    dummies take it from the particles they depend on).
   start = Clock::now();
   q_all_ = boundary_.pressure_prolongation() * q_;
-  Eigen::VectorXd u_new = u_star_ - (dt_ / rho_) * (gradient_.x * q_all_);
-  Eigen::VectorXd v_new = v_star_ - (dt_ / rho_) * (gradient_.y * q_all_);
+  Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * (gradient_.x * q_all_);
+  Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * (gradient_.y * q_all_);
+  static const bool rotational = std::getenv("EISPH_ROTATIONAL") != nullptr;
+  static const bool pcd = std::getenv("EISPH_PCD") != nullptr;
+  if (rotational || pcd) {
+    Eigen::VectorXd qq = q_ - (nu_ * dt_p) * rhs_.cwiseProduct(fluid_rows_);
+    if (pcd) {
+      const Eigen::VectorXd phi = dt_p * q_all_;
+      qq -= (boundary_.unknown_rows() * (divergence_.x * u.cwiseProduct(phi) + divergence_.y * v.cwiseProduct(phi))).cwiseProduct(fluid_rows_);
+    }
+    q_all_ = boundary_.pressure_prolongation() * qq;
+  }
   boundary_.apply_velocity(u_new, v_new);
   const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * momentum_mask_.array();
   result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
   result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
+  if (momentum_ && config_.time.scheme == TimeScheme::bdf2 && !steady_mode) {
+    u_prev_ = u;
+    v_prev_ = v;
+  }
+  dt_prev_ = dt_;
   state_.u = std::move(u_new);
   state_.v = std::move(v_new);
   if (stabilised) state_.p += q_all_;          // p^n already holds p_fixed
   else state_.p = q_all_ + boundary_.pressure_offset();
   state_.time += dt_;
   ++state_.step;
+  if (steady_mode) {
+    double residual = steady_equation_residual();
+    static const double start_below = std::getenv("EISPH_AA_START") ? std::atof(std::getenv("EISPH_AA_START")) : 1e300;
+    static const double guard = std::getenv("EISPH_AA_GUARD") ? std::atof(std::getenv("EISPH_AA_GUARD")) : 2.0;
+    if (anderson_ && residual < start_below) {
+      // Safeguarded Anderson acceleration: the accelerated state is kept only
+      // if its residual is below guard x the plain step's; else the plain
+      // step stands and the history is dropped.
+      const Eigen::VectorXd plain = pack_state();
+      unpack_state(anderson_->next(x_before, plain));
+      const double accelerated = steady_equation_residual();
+      if (accelerated < guard * residual) {
+        residual = accelerated;
+      } else {
+        unpack_state(plain);
+        anderson_->restart();
+        ++anderson_rejections_;
+      }
+    }
+    result.steady_residual = residual;
+    if (residual_first_ < 0) residual_first_ = residual;
+    residual_last_ = residual;
+  }
+  result.dt = dt_;
+  result.cfl = cfl_;
   times_.projection += seconds_since(start);
   return result;
 }
@@ -149,11 +412,11 @@ StepResult EisphSolver::step() {
 // vanishes with h (pressure stabilisation in the sense of Brezzi-Pitkaranta).
 // omega = min(1, dt/tau) under-relaxes when dt < tau (the increment is
 // unstable for tau > 2 dt without it).
-void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs) {
+void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs, double dt_p) {
   const Eigen::VectorXd lp = boundary_.unknown_rows() * (laplacian_ * state_.p);  // L p^n (dummies hold P q)
   boundary_.apply_homogeneous(grad_px_, grad_py_);                                // B G p^n
   const Eigen::VectorXd dgp = boundary_.unknown_rows() * (divergence_.x * grad_px_ + divergence_.y * grad_py_);
-  rhs -= (tau_ / dt_) * (lp - dgp);
+  rhs -= (tau_ / dt_p) * (lp - dgp);
   rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));
 }
 

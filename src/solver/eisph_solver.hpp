@@ -22,6 +22,9 @@
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
 #include "solver/flow_solver.hpp"
+#include "solver/implicit_momentum.hpp"
+#include "solver/anderson_acceleration.hpp"
+#include "solver/steady_newton.hpp"
 
 namespace eisph {
 
@@ -29,8 +32,6 @@ class EisphSolver final : public FlowSolver {
  public:
   explicit EisphSolver(const CaseConfig& config);
 
-  // Advances the flow by one time step dt.
-  StepResult step() override;
 
   SolverMethod method() const override { return SolverMethod::eisph; }
   const ParticleSet& particles() const override { return particles_; }
@@ -51,6 +52,9 @@ class EisphSolver final : public FlowSolver {
   // Gradient correction: rows whose moment matrix was near-singular and kept grad W.
   std::size_t uncorrected_gradient_rows() const { return operators_.uncorrected_rows; }
 
+ protected:
+  StepResult take_step(double max_dt) override;
+
  private:
   // First member, so that setup_seconds() covers the whole construction.
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
@@ -64,10 +68,29 @@ class EisphSolver final : public FlowSolver {
   const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                 // A = S L P, fixed
-  void add_stabilised_source(Eigen::VectorXd& rhs);
+  std::unique_ptr<ImplicitMomentum> momentum_;  // solver.momentum = "implicit"
+  std::unique_ptr<AndersonAcceleration> anderson_;  // steady mode
+  std::unique_ptr<SteadyNewton> newton_;
+  long anderson_rejections_ = 0;
+  Eigen::VectorXd pack_state() const;
+  void unpack_state(const Eigen::VectorXd& x);
+  void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
+  double choose_time_step() const;
+  void set_pressure_time(double dt_p);
+  void explicit_predictor();
+  MomentumSolveStats implicit_predictor(double& dt_p);
+  double steady_equation_residual() const;
 
   double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
-  double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt/tau)
+  double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
+  double t_ref_ = 0;                      // min(0.4 h/U, 0.125 h^2/nu)
+  double dt_p_ = -1;                      // the projection's time of the last step
+  double dt_prev_ = 0;                    // the step before (BDF2)
+  double dt_eq22_ = 0;                    // eq. 22's step
+  double dt_planned_ = 0;                 // the last step the CFL rule asked for (before landing on an output time)
+  double cfl_ = 1, residual_first_ = -1, residual_last_ = -1;  // steady pseudo-time
+  std::vector<double> spacing_;           // s_a of the non-dummy particles (CFL), + inf for dummies
+  Eigen::VectorXd u_prev_, v_prev_;       // u^{n-1} (BDF2)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)
   Eigen::VectorXd fixed_source_;          // S L p_fixed: the outlet pressures' share of A p (paper projection)

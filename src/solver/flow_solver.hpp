@@ -21,6 +21,7 @@
 #include "case/case_config.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "linalg/poisson_solver.hpp"
+#include "solver/implicit_momentum.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
@@ -36,6 +37,9 @@ struct StepResult {
   double steady_residual = 0;  // max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid and outlet particles
   double max_speed = 0;        // max |u| over fluid and outlet particles
   PoissonSolveStats poisson;
+  MomentumSolveStats momentum;  // semi-implicit momentum: both components' solves
+  double dt = 0;                // the step taken
+  double cfl = 0;               // steady mode: the pseudo-time Courant number of the step
 };
 
 // Wall-clock seconds spent in each fractional step, summed over the run.
@@ -74,8 +78,9 @@ class FlowSolver {
  public:
   virtual ~FlowSolver() = default;
 
-  // Advances the flow by one time step dt.
-  virtual StepResult step() = 0;
+  // Advances the flow by one time step, of at most max_dt (the run loop
+  // passes the time left to the next output time, so that the step lands on it).
+  StepResult step(double max_dt = std::numeric_limits<double>::infinity()) { return take_step(max_dt); }
 
   virtual SolverMethod method() const = 0;
   virtual bool particles_move() const { return false; }
@@ -101,6 +106,9 @@ class FlowSolver {
   virtual const std::vector<bool>& inactive() const;
   // max_a |rho_a / rho0 - 1| over fluid particles (wcsph; 0 for the others).
   virtual double max_density_deviation() const { return 0; }
+
+ protected:
+  virtual StepResult take_step(double max_dt) = 0;
 };
 
 // The solver of config.solver.method. `in_domain` (Lagrangian methods): the

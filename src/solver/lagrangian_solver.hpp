@@ -56,7 +56,7 @@ class LagrangianSolver : public FlowSolver {
   ParticleSet particles_;  // all particles; fluid positions change
   QuarticKernel kernel_;
   std::vector<bool> inactive_;
-  double dt_ = 0, u_ref_, l_ref_, nu_, force_x_, force_y_;
+  double dt_ = 0, dt_nominal_ = 0, u_ref_, l_ref_, nu_, force_x_, force_y_;  // dt_: this step's, <= dt_nominal_ (eq. 22)
   FlowState state_;
   PhaseTimes times_;
   ParticleLoss loss_;

@@ -20,12 +20,13 @@ using Clock = std::chrono::steady_clock;
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
     : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
       rho_(config.fluid.rho) {
-  dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
+  dt_nominal_ = dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
   finish_setup();
 }
 
-StepResult LisphSolver::step() {
+StepResult LisphSolver::take_step(double max_dt) {
+  dt_ = std::min(dt_nominal_, max_dt);
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   ParticleSet& ps = active.particles;
@@ -57,7 +58,7 @@ StepResult LisphSolver::step() {
   if (alone > 0) {
     loss_.isolated += alone;
     times_.neighbours_operators += seconds_since(start);
-    return step();
+    return take_step(max_dt);
   }
   const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);

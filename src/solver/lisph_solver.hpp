@@ -70,7 +70,6 @@ class LisphSolver final : public LagrangianSolver {
  public:
   LisphSolver(const CaseConfig& config, DomainTest in_domain);
 
-  StepResult step() override;
 
   SolverMethod method() const override { return SolverMethod::lisph; }
   double poisson_setup_seconds() const override { return poisson_setup_seconds_; }
@@ -80,6 +79,9 @@ class LisphSolver final : public LagrangianSolver {
   // projection (D at the step's x*).
   double max_divergence() const { return max_divergence_; }
   double rms_divergence() const { return rms_divergence_; }  // the same, root mean square over fluid particles
+
+ protected:
+  StepResult take_step(double max_dt) override;
 
  private:
   double rho_;

@@ -25,7 +25,7 @@ WcsphSolver::WcsphSolver(const CaseConfig& config, DomainTest in_domain)
       alpha_(config.solver.artificial_viscosity) {
   c_ = config.solver.sound_speed > 0 ? config.solver.sound_speed : 10 * u_ref_;  // 0: not read from a file
   tait_b_ = rho0_ * c_ * c_ / tait_gamma;
-  dt_ = wcsph_time_step(config.time.courant, kernel_.h(), c_, u_ref_, nu_);
+  dt_nominal_ = dt_ = wcsph_time_step(config.time.courant, kernel_.h(), c_, u_ref_, nu_);
   const auto n = static_cast<Eigen::Index>(particles_.size());
   mass_ = rho0_ * Eigen::Map<const Eigen::VectorXd>(particles_.volume.data(), n);
   rho_ = Eigen::VectorXd::Constant(n, rho0_);
@@ -48,7 +48,8 @@ double WcsphSolver::max_density_deviation() const {
   return d;
 }
 
-StepResult WcsphSolver::step() {
+StepResult WcsphSolver::take_step(double max_dt) {
+  dt_ = std::min(dt_nominal_, max_dt);
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   const ParticleSet& ps = active.particles;

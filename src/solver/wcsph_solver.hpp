@@ -97,7 +97,6 @@ class WcsphSolver final : public LagrangianSolver {
  public:
   WcsphSolver(const CaseConfig& config, DomainTest in_domain);
 
-  StepResult step() override;
 
   SolverMethod method() const override { return SolverMethod::wcsph; }
   void set_state(FlowState state) override;  // rho from p by the inverse Tait law
@@ -111,6 +110,9 @@ class WcsphSolver final : public LagrangianSolver {
   // Tait equation and its inverse.
   double pressure_of(double rho) const;
   double density_of(double p) const;
+
+ protected:
+  StepResult take_step(double max_dt) override;
 
  private:
   double rho0_, delta_, alpha_, c_ = 0, tait_b_ = 0;

@@ -1,0 +1,70 @@
+#include "solver/anderson_acceleration.hpp"
+
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+namespace eisph {
+
+AndersonAcceleration::AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights)
+    : depth_(depth), beta_(beta), weights_(std::move(weights)) {
+  if (depth_ < 1 || !(beta_ > 0 && beta_ <= 1)) throw std::invalid_argument("Anderson acceleration: depth >= 1, beta in (0, 1]");
+}
+
+void AndersonAcceleration::restart() {
+  dx_.clear();
+  df_.clear();
+  gram_.resize(0, 0);
+  have_last_ = false;
+}
+
+void AndersonAcceleration::drop_oldest() {
+  dx_.pop_front();
+  df_.pop_front();
+  const auto m = static_cast<Eigen::Index>(df_.size());
+  gram_ = Eigen::MatrixXd(gram_.bottomRightCorner(m, m));
+}
+
+Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
+  Eigen::VectorXd f = g - x;
+  if (have_last_) {
+    dx_.push_back(x - x_last_);
+    df_.push_back(f - f_last_);
+    if (static_cast<int>(df_.size()) > depth_) drop_oldest();
+    // The Gram matrix gains a row and column for the new df.
+    const auto m = static_cast<Eigen::Index>(df_.size());
+    Eigen::MatrixXd gram(m, m);
+    if (m > 1) gram.topLeftCorner(m - 1, m - 1) = gram_;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      gram(i, m - 1) = dot(df_[static_cast<std::size_t>(i)], df_.back());
+      gram(m - 1, i) = gram(i, m - 1);
+    }
+    gram_ = std::move(gram);
+  }
+  x_last_ = x;
+  f_last_ = f;
+  have_last_ = true;
+  Eigen::VectorXd next = x + beta_ * f;
+  while (!df_.empty()) {
+    const auto m = static_cast<Eigen::Index>(df_.size());
+    Eigen::VectorXd rhs(m);
+    for (Eigen::Index i = 0; i < m; ++i) rhs[i] = dot(df_[static_cast<std::size_t>(i)], f);
+    const double scale = gram_.diagonal().maxCoeff();
+    Eigen::MatrixXd regularised = gram_;
+    regularised.diagonal().array() += 1e-12 * scale;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(regularised);
+    const Eigen::VectorXd d = ldlt.vectorD();
+    // Too ill-conditioned (nearly dependent differences): drop the oldest pair.
+    if (ldlt.info() != Eigen::Success || d.minCoeff() <= 1e-10 * d.maxCoeff()) {
+      drop_oldest();
+      continue;
+    }
+    const Eigen::VectorXd gamma = ldlt.solve(rhs);
+    for (Eigen::Index i = 0; i < m; ++i)
+      next -= gamma[i] * (dx_[static_cast<std::size_t>(i)] + beta_ * df_[static_cast<std::size_t>(i)]);
+    break;
+  }
+  return next;
+}
+
+}  // namespace eisph

@@ -1,0 +1,162 @@
+#include "solver/implicit_momentum.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <Eigen/IterativeLinearSolvers>
+
+namespace eisph {
+
+namespace {
+
+bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
+  return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+}  // namespace
+
+struct ImplicitMomentum::Krylov {
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> jacobi;
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>> ilu;
+  template <class F>
+  void visit(bool use_ilu, F f) {
+    if (use_ilu) f(ilu);
+    else f(jacobi);
+  }
+};
+
+ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
+                                   const BoundaryConditions& boundary, MomentumSolverOptions options)
+    : laplacian_(laplacian),
+      divergence_(divergence),
+      boundary_(boundary),
+      options_(options),
+      momentum_(boundary.momentum_particles()),
+      K_(laplacian),
+      krylov_(std::make_unique<Krylov>()) {
+  if (!laplacian.isCompressed() || !divergence.x.isCompressed() || !divergence.y.isCompressed() ||
+      !same_pattern(laplacian, divergence.x) || !same_pattern(laplacian, divergence.y))
+    throw std::logic_error("implicit momentum: L, Dx and Dy must share one compressed pattern");
+  const SparseMatrix& E = boundary.velocity_prolongation();
+  const Eigen::Index n = K_.rows();
+  K_diagonal_.assign(static_cast<std::size_t>(n), -1);
+  K_column_.resize(static_cast<std::size_t>(K_.nonZeros()));
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k) {
+      K_column_[static_cast<std::size_t>(k)] = K_.innerIndexPtr()[k];
+      if (K_.innerIndexPtr()[k] == a) K_diagonal_[static_cast<std::size_t>(a)] = k;
+    }
+  for (const int a : momentum_)
+    if (K_diagonal_[static_cast<std::size_t>(a)] < 0)
+      throw std::logic_error("implicit momentum: a momentum particle has no diagonal entry");
+
+  // A = S_M K E: its pattern, then T with A.values = T K.values.
+  const auto m = static_cast<Eigen::Index>(momentum_.size());
+  std::vector<Eigen::Triplet<double>> pattern;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
+      for (SparseMatrix::InnerIterator e(E, K_.innerIndexPtr()[k]); e; ++e)
+        pattern.emplace_back(static_cast<int>(i), static_cast<int>(e.col()), 1.0);
+  }
+  A_.resize(m, m);
+  A_.setFromTriplets(pattern.begin(), pattern.end());
+  A_.makeCompressed();
+  const auto index_in_A = [&](Eigen::Index i, Eigen::Index j) {
+    const int* begin = A_.innerIndexPtr() + A_.outerIndexPtr()[i];
+    const int* end = A_.innerIndexPtr() + A_.outerIndexPtr()[i + 1];
+    return static_cast<int>(std::lower_bound(begin, end, static_cast<int>(j)) - A_.innerIndexPtr());
+  };
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
+      for (SparseMatrix::InnerIterator e(E, K_.innerIndexPtr()[k]); e; ++e)
+        t.emplace_back(index_in_A(i, e.col()), static_cast<int>(k), e.value());
+  }
+  T_.resize(A_.nonZeros(), K_.nonZeros());
+  T_.setFromTriplets(t.begin(), t.end());
+
+
+  krylov_->ilu.preconditioner().setDroptol(options_.drop_tolerance);
+  krylov_->ilu.preconditioner().setFillfactor(options_.fill_factor);
+  krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
+    solver.setTolerance(options_.tolerance);
+    solver.setMaxIterations(options_.max_iterations);
+  });
+}
+
+ImplicitMomentum::~ImplicitMomentum() = default;
+
+void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
+  assemble(Eigen::VectorXd::Constant(K_.rows(), diagonal), nu, wx, wy);
+}
+
+void ImplicitMomentum::assemble(const Eigen::VectorXd& diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
+  const double* l = laplacian_.valuePtr();
+  const double* dx = divergence_.x.valuePtr();
+  const double* dy = divergence_.y.valuePtr();
+  double* k = K_.valuePtr();
+  const auto nnz = static_cast<std::size_t>(K_.nonZeros());
+  for (std::size_t e = 0; e < nnz; ++e) {
+    const int b = K_column_[e];
+    k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
+  }
+  for (std::size_t a = 0; a < K_diagonal_.size(); ++a)
+    if (K_diagonal_[a] >= 0) k[K_diagonal_[a]] += diagonal[static_cast<Eigen::Index>(a)];
+  Eigen::Map<Eigen::VectorXd>(A_.valuePtr(), A_.nonZeros()) =
+      T_ * Eigen::Map<const Eigen::VectorXd>(K_.valuePtr(), K_.nonZeros());
+  // The solvers refer to A_, whose values change in place: only the
+  // preconditioner is recomputed (ILU: every ilu_refresh-th time).
+  const bool refresh = !options_.incomplete_lu || assemblies_ % std::max(1, options_.ilu_refresh) == 0;
+  ++assemblies_;
+  if (refresh)
+    krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
+      solver.compute(A_);
+      if (solver.info() != Eigen::Success)
+        throw std::runtime_error("implicit momentum: the preconditioner of the momentum matrix failed");
+    });
+}
+
+double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi,
+                                         int& iterations) {
+  const auto m = static_cast<Eigen::Index>(momentum_.size());
+  const Eigen::VectorXd kg = K_ * offset;
+  rhs_.resize(m);
+  x_.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    rhs_[i] = b[a] - kg[a];
+    x_[i] = phi[a];
+  }
+  // The correction from the previous values: A dx = b - A x0, solved to a
+  // tolerance relative to that initial residual (the change a step makes),
+  // not to |b| (mostly u^n a0/dt, which the change is a small part of).
+  const Eigen::VectorXd r0 = rhs_ - A_ * x_;
+  const double norm = r0.norm();
+  if (norm > 0.0)
+    krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
+      x_ += solver.solve(r0);
+      iterations += static_cast<int>(solver.iterations());
+    });
+  if (!x_.allFinite()) throw std::runtime_error("implicit momentum: non-finite velocity from the momentum solve");
+  phi = boundary_.velocity_prolongation() * x_ + offset;
+  return norm == 0.0 ? 0.0 : (A_ * x_ - rhs_).norm() / norm;  // relative to the initial residual
+}
+
+MomentumSolveStats ImplicitMomentum::solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
+                                           Eigen::VectorXd& v) {
+  MomentumSolveStats stats;
+  const double ru = solve_component(b_u, boundary_.velocity_offset_u(), u, stats.iterations);
+  const double rv = solve_component(b_v, boundary_.velocity_offset_v(), v, stats.iterations);
+  stats.residual = std::max(ru, rv);
+  if (!(stats.residual <= std::max(100 * options_.tolerance, 1e-6)))
+    throw std::runtime_error("implicit momentum: BiCGSTAB did not converge (relative residual " +
+                             std::to_string(stats.residual) + " after " + std::to_string(stats.iterations) +
+                             " iterations)");
+  return stats;
+}
+
+}  // namespace eisph

@@ -1,0 +1,93 @@
+// The implicit momentum equation of the semi-implicit step: for each
+// velocity component phi (u, then v), on the momentum particles (fluid and
+// outlet),
+//   [ a0/dt I - nu L + C(w) ] phi = b,   C(w) phi = Dx (w_x o phi) + Dy (w_y o phi)
+// i.e. the viscous term (L, eq. 19) and the conservative convection
+// div(w phi) (eqs. 17, 18) taken at the new time level, the convection
+// linearised about a known convecting velocity w (u^n, or the extrapolation
+// 2u^n - u^{n-1} of BDF2). Every other particle's phi follows from the
+// boundary rules, phi_all = E phi_M + g (boundary/boundary_conditions.hpp):
+// walls and inlets hold theirs, dummies take their rule's combination, so the
+// system actually solved is
+//   A phi_M = S_M (b - K g),   A = S_M K E,   K = a0/dt I - nu L + C(w)
+// (S_M: the momentum particles' rows).
+//
+// Assembled in place. L, Dx and Dy share one pattern (the neighbour pairs and
+// the diagonal), so K's values are a0/dt on the diagonal plus
+//   -nu L_ab + Dx_ab w_x,b + Dy_ab w_y,b
+// entry by entry, and A's values are a fixed linear map of K's
+// (A.values = T K.values, T built once from E). A step costs a few passes
+// over the pair list, then BiCGSTAB with an incomplete LU (ILUT) of A.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "boundary/boundary_conditions.hpp"
+#include "operators/sph_operators.hpp"
+
+namespace eisph {
+
+struct MomentumSolverOptions {
+  double tolerance = 1e-6;  // |A x - b| / |A x0 - b| of each component's solve (x0: the previous values)
+  int max_iterations = 500;
+  // The preconditioner: the diagonal of A (rebuilt every step), or an
+  // incomplete LU (ILUT: entries below drop_tolerance x the row norm dropped,
+  // at most fill_factor x the row's count kept), rebuilt every
+  // ilu_refresh-th assembly and kept in between (A changes slowly).
+  bool incomplete_lu = false;
+  double drop_tolerance = 1e-3;
+  int fill_factor = 1;
+  int ilu_refresh = 10;
+};
+
+struct MomentumSolveStats {
+  int iterations = 0;   // BiCGSTAB iterations, both components
+  double residual = 0;  // the larger relative residual of the two (to the initial one)
+};
+
+class ImplicitMomentum {
+ public:
+  ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
+                   const BoundaryConditions& boundary, MomentumSolverOptions options);
+  ~ImplicitMomentum();
+  ImplicitMomentum(const ImplicitMomentum&) = delete;
+  ImplicitMomentum& operator=(const ImplicitMomentum&) = delete;
+
+  // K = diagonal I - nu L + C(w) and A = S_M K E, with its preconditioner.
+  void assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy);
+  // The same with a diagonal per particle (local pseudo-time steps: 1/dt_a).
+  void assemble(const Eigen::VectorXd& diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy);
+
+  // Solves both components: b_u, b_v over all particles (only the momentum
+  // particles' rows are used); u, v in: all particles' previous values (the
+  // initial guess), out: the solution on every particle, boundary rules
+  // applied (u = E u_M + g_u).
+  MomentumSolveStats solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
+                           Eigen::VectorXd& v);
+
+  // K phi on every particle (rows of dummies zero), with the last assemble():
+  // the residual of the momentum equation.
+  Eigen::VectorXd apply(const Eigen::VectorXd& phi) const { return K_ * phi; }
+  std::size_t unknowns() const { return momentum_.size(); }
+
+ private:
+  double solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi, int& iterations);
+
+  const SparseMatrix& laplacian_;
+  const VectorOperator& divergence_;
+  const BoundaryConditions& boundary_;
+  MomentumSolverOptions options_;
+  std::vector<int> momentum_;            // particle index of each unknown
+  SparseMatrix K_;                       // pattern of L; values set by assemble()
+  std::vector<Eigen::Index> K_diagonal_; // index into K's values of each row's diagonal (-1: empty row)
+  std::vector<int> K_column_;            // column of each of K's values
+  SparseMatrix A_;                       // S_M K E, pattern fixed
+  SparseMatrix T_;                       // A.values = T K.values
+  struct Krylov;
+  std::unique_ptr<Krylov> krylov_;
+  long assemblies_ = 0;
+  Eigen::VectorXd x_, rhs_;
+};
+
+}  // namespace eisph
