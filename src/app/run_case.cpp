@@ -61,7 +61,9 @@ SparseMatrix sampling_matrix(const FlowSolver& solver, const std::vector<SampleP
 }
 
 // A straight line of sample points and its interpolation matrix: built once
-// for fixed particles, rebuilt at each sampling for moving ones.
+// for fixed particles, rebuilt at each sampling for moving ones (on the
+// solver's particles where they are then: after a blow-up the run loop has put
+// them back where the last good state had them, see CaseRun::run).
 // Points in a solid (a body the line crosses) are kept with in_fluid = 0 and nan values.
 struct LineProbe {
   std::string name;
@@ -71,9 +73,10 @@ struct LineProbe {
   SparseMatrix interpolation;       // rows of the in-fluid points only
   std::vector<double> sampled;      // 0 where the fit failed (a void among moving particles)
 
-  LineProfile sample(const FlowSolver& solver) {
+  // The profile of `s`, a state on the solver's particles (the current one, or
+  // the last good one after a blow-up).
+  LineProfile sample(const FlowSolver& solver, const FlowState& s) {
     if (solver.particles_move()) interpolation = sampling_matrix(solver, inside, sampled);
-    const FlowState& s = solver.state();
     LineProfile profile;
     const Eigen::VectorXd u = interpolation * s.u, v = interpolation * s.v, p = interpolation * s.p;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -221,6 +224,8 @@ class CaseRun {
     write_snapshot(solver_.state());
     double next_snapshot = (std::floor(solver_.state().time / c.output.snapshot_interval + 1e-9) + 1) * c.output.snapshot_interval;
     FlowState last_good = solver_.state();
+    Placement last_good_placement;  // where a Lagrangian run's particles were at last_good
+    keep_placement(last_good_placement);
     const double blowup_speed = c.output.blowup_factor * solver_.reference_velocity();
     int status = run_ok;
     StepReport report;
@@ -230,6 +235,7 @@ class CaseRun {
     // Stop when the next step would pass the end time by more than half a step.
     while (solver_.state().time + 0.5 * solver_.dt() < c.time.end) {
       last_good = solver_.state();
+      keep_placement(last_good_placement);
       StepResult r;
       try {
         r = solver_.step();
@@ -237,6 +243,7 @@ class CaseRun {
         progress.message(fmt::format("eisph: step {} failed: {}. Wrote the last good state (step {}) to {}.",
                                      last_good.step + 1, e.what(), last_good.step, (out_ / "fields").string()));
         record_.status = "failed";
+        restore_placement(last_good_placement);
         write_snapshot(last_good);
         status = run_diverged;
         break;
@@ -256,6 +263,7 @@ class CaseRun {
             "output.blowup_factor x U_ref). Wrote the last good state (step {}) to {}. Try a smaller time.courant.",
             s.step, s.time, r.max_speed, blowup_speed, last_good.step, (out_ / "fields").string()));
         record_.status = "diverged";
+        restore_placement(last_good_placement);
         write_snapshot(last_good);
         status = run_diverged;
         break;
@@ -340,6 +348,35 @@ class CaseRun {
       text += fmt::format("; the last lost was found at ({:.6g}, {:.6g}), t = {:.6g} s", loss.last_lost_x, loss.last_lost_y,
                           loss.last_lost_time);
     return text;
+  }
+
+  // Where a Lagrangian run's particles are: positions, inactive marks and loss
+  // counts (nothing is kept for fixed particles). The run loop keeps those of
+  // the last good state and, after a blow-up or a failed step, puts them back
+  // in the solver before anything is written, so that the snapshot, the
+  // checkpoint, the profiles, the forces, the surface pressure and the summary
+  // all see the last good state's values on that state's own positions. (The
+  // positions of the step that diverged, or of a step that threw half-way,
+  // are not where those values belong: an interpolation matrix, mirror point
+  // or wall fit built on them would sample the last good values in the wrong
+  // places.) A copy of the positions per step is small beside a Lagrangian
+  // step, which rebuilds its neighbours and operators.
+  struct Placement {
+    std::vector<double> x, y;
+    std::vector<bool> inactive;
+    ParticleLoss loss;
+  };
+  void keep_placement(Placement& placement) const {
+    if (!solver_.particles_move()) return;
+    placement.x = solver_.particles().x;
+    placement.y = solver_.particles().y;
+    placement.inactive = solver_.inactive();
+    placement.loss = solver_.particle_loss();
+  }
+  void restore_placement(const Placement& placement) {
+    if (!solver_.particles_move()) return;
+    solver_.set_positions(placement.x, placement.y, placement.inactive);
+    solver_.set_particle_loss(placement.loss);
   }
 
   // Steps taken by this run (a restarted run started at restart_step_).
@@ -489,11 +526,9 @@ class CaseRun {
     return c.step;
   }
 
-  // The profiles of the solver's current state (s is the state written: the
-  // current one, or the last good one after a blow-up, sampled on the current particles).
+  // The profiles of s: the current state, or the last good one after a blow-up.
   void write_profiles(const FlowState& s, const std::string& suffix) {
-    (void)s;
-    for (auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(solver_));
+    for (auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(solver_, s));
   }
 
   void write_summary(const FlowState& s, double wall_seconds) const {

@@ -97,6 +97,9 @@ class FlowSolver {
   virtual std::size_t neighbour_pairs() const = 0;
   virtual std::size_t interpolated_mirror_points() const = 0;
   virtual ParticleLoss particle_loss() const { return {}; }
+  // Lagrangian methods: puts back the loss counts of an earlier step (with
+  // set_positions, when a run returns to its last good state after a blow-up).
+  virtual void set_particle_loss(const ParticleLoss&) {}
   // One flag per particle: true for a particle taken out of the equations.
   virtual const std::vector<bool>& inactive() const;
   // max_a |rho_a / rho0 - 1| over fluid particles (wcsph; 0 for the others).

@@ -34,6 +34,7 @@ class LagrangianSolver : public FlowSolver {
   std::size_t neighbour_pairs() const override { return pair_count_; }
   std::size_t interpolated_mirror_points() const override { return interpolated_mirrors_; }
   ParticleLoss particle_loss() const override { return loss_; }
+  void set_particle_loss(const ParticleLoss& loss) override { loss_ = loss; }
   const std::vector<bool>& inactive() const override { return inactive_; }
 
  protected:
