@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/progress.hpp"
+#include "case/run_size.hpp"
 #include "geometry/channel.hpp"
 #include "geometry/fluid_region.hpp"
 #include "geometry/mesh_distribution.hpp"
@@ -105,10 +107,32 @@ struct Domain {
   bool is_mesh = false;
 };
 
+// The run's size, printed before the particles and operators are built: the
+// estimate of a [cavity] or [geometry] case (the case reader has refused one
+// that cannot run), the count of a [mesh] case's particles, refused here if
+// they cannot run (case/run_size.hpp).
+void announce_run_size(const CaseConfig& config, const ParticleSet* mesh_particles) {
+  const double particles = mesh_particles ? static_cast<double>(mesh_particles->size()) : estimated_particle_count(config);
+  const double bytes = estimated_peak_bytes(particles, config);
+  const MachineMemory machine = machine_memory();
+  if (mesh_particles) {
+    const auto& spacing = mesh_particles->spacing;
+    for (const double s : {mesh_particles->dx, spacing.empty() ? mesh_particles->dx : *std::max_element(spacing.begin(), spacing.end())})
+      if (const std::string problem = spacing_problem(s); !problem.empty())
+        throw GeometryError(fmt::format("{}: mesh {}: {}", config.file.string(), config.mesh.file, problem));
+    if (const std::string problem = run_size_problem(particles, bytes, machine); !problem.empty())
+      throw GeometryError(fmt::format("{}: mesh {}: {}", config.file.string(), config.mesh.file, problem));
+  }
+  fmt::print("eisph: case '{}': {}{}\n", config.name, mesh_particles ? "mesh read: " : "",
+             run_size_text(particles, bytes, machine, mesh_particles != nullptr));
+  std::fflush(stdout);
+}
+
 Domain make_domain(const CaseConfig& config) {
   Domain d;
   if (config.mesh.given()) {
     MeshDistribution distribution = make_mesh_distribution(config.mesh);
+    announce_run_size(config, &distribution.particles);
     d.mesh = std::move(distribution.domain);
     d.is_mesh = true;
     const double tolerance = 1e-9 * distribution.particles.dx;
@@ -124,6 +148,7 @@ Domain make_domain(const CaseConfig& config) {
           throw GeometryError(fmt::format("{}: output.line[{}].{}: the point ({:.6g}, {:.6g}) is outside the domain of "
                                           "the mesh {}", config.file.string(), k + 1, leaf, p[0], p[1], config.mesh.file));
   } else {
+    announce_run_size(config, nullptr);
     const ChannelGeometry& g = config.geometry;
     d.in_fluid = [&g](double x, double y) { return in_fluid(g, x, y, 1e-9 * g.dx); };
     for (const auto& body : g.bodies) d.bodies.push_back(body.name);

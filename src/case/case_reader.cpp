@@ -1002,6 +1002,7 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     }
   } else {
     apply_cavity_preset(config, origins);
+    check_run_size(config, origins, true);
   }
   check_profile_lines(config, origins);
   check_profile_times(config, origins);

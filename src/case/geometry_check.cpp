@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "case/run_size.hpp"
+
 namespace eisph {
 namespace {
 
@@ -322,10 +324,32 @@ void check_geometry(const CaseConfig& config, const KeyOrigins& origins) {
   check_extent(g, origins);
   check_wall_keys(g, origins, "geometry.lower");
   check_wall_keys(g, origins, "geometry.upper");
+  check_run_size(config, origins, false);
   check_ends(g, origins);
   check_walls(g, origins);
   check_periodic(g, origins);
   check_bodies(g, origins);
+}
+
+void check_run_size(const CaseConfig& config, const KeyOrigins& origins, bool cavity) {
+  const ChannelGeometry& g = config.geometry;
+  const std::string spacing = spacing_problem(g.dx);
+  if (!spacing.empty()) {
+    if (cavity) origins.fail("cavity.length", fmt::format("dx = L/n = {:.6g} m: {}", g.dx, spacing));
+    origins.fail("geometry.dx", spacing);
+  }
+  const double particles = estimated_particle_count(config);
+  const std::string problem = run_size_problem(particles, estimated_peak_bytes(particles, config), machine_memory());
+  if (problem.empty()) return;
+  if (cavity) origins.fail("cavity.n", fmt::format("{} particles per side (dx = {:.6g} m): {}", config.cavity.n, g.dx, problem));
+  // The key the user changed: dx, or else an end of the channel set by --set.
+  const auto by_set = [&](const char* key) { return origins.of(key).starts_with("--set"); };
+  std::string key = "geometry.dx";
+  if (!by_set("geometry.dx")) {
+    if (by_set("geometry.x_min")) key = "geometry.x_min";
+    else if (by_set("geometry.x_max")) key = "geometry.x_max";
+  }
+  origins.fail(key, fmt::format("dx = {:.6g} m on the channel from x = {:.6g} to {:.6g} m: {}", g.dx, g.x_min, g.x_max, problem));
 }
 
 void check_profile_lines(const CaseConfig& config, const KeyOrigins& origins) {

@@ -15,6 +15,16 @@ namespace eisph {
 // other by 2 dx, radius >= 2 dx, unique names).
 void check_geometry(const CaseConfig& config, const KeyOrigins& origins);
 
+// The particle spacing and the size of the run (case/run_size.hpp) of a
+// [geometry] case (cavity false: check_geometry calls it once the walls'
+// keys are known, before the checks that sample the walls every dx/8) or of
+// a [cavity] case once its preset has filled config.geometry (cavity true):
+// a spacing outside [min_spacing, max_spacing], more particles than the
+// solver can index, or a peak memory estimate above this machine's memory,
+// named by the key at fault (geometry.dx, or x_min/x_max when only they were
+// changed by --set; cavity.length for the spacing, cavity.n for the count).
+void check_run_size(const CaseConfig& config, const KeyOrigins& origins, bool cavity);
+
 // config.output.lines of any case: name, from and to given, names unique
 // file-name-safe words, endpoints inside the channel (a [mesh] case's: when
 // the mesh is read).
