@@ -300,11 +300,7 @@ StepResult EisphSolver::take_step(double max_dt) {
     dt_ = choose_time_step();
   }
   dt_planned_ = dt_;
-  // Landing on max_dt (an output time): the last step before it takes what
-  // is left, or half of it when that is less than two steps (no sliver steps,
-  // whose ratio to the next would upset BDF2).
-  if (max_dt <= dt_ * (1 + 1e-9)) dt_ = max_dt;
-  else if (max_dt < 2 * dt_) dt_ = 0.5 * max_dt;
+  dt_ = landing_step(dt_, max_dt);  // on the next output time
 
   // 1. Predictor.
   auto start = Clock::now();

@@ -26,7 +26,7 @@ LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
 }
 
 StepResult LisphSolver::take_step(double max_dt) {
-  dt_ = std::min(dt_nominal_, max_dt);
+  dt_ = landing_step(dt_nominal_, max_dt);
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   ParticleSet& ps = active.particles;

@@ -24,4 +24,16 @@ inline double wcsph_time_step(double courant, double h, double sound_speed, doub
   return eisph_time_step(courant, h, sound_speed + u_ref, nu);
 }
 
+// The step that lands on an output time max_dt ahead: dt itself while at
+// least two steps are left; the half of what is left when it is between one
+// and two steps (no sliver step, whose ratio to its neighbours would upset
+// BDF2); what is left when that is less than a step; dt again when what is
+// left equals dt to rounding (so a fixed step stays bit for bit the same).
+inline double landing_step(double dt, double max_dt) {
+  if (max_dt >= 2 * dt * (1 - 1e-9)) return dt;
+  if (max_dt > dt * (1 + 1e-9)) return 0.5 * max_dt;
+  if (max_dt >= dt * (1 - 1e-9)) return dt;
+  return max_dt;
+}
+
 }  // namespace eisph

@@ -49,7 +49,7 @@ double WcsphSolver::max_density_deviation() const {
 }
 
 StepResult WcsphSolver::take_step(double max_dt) {
-  dt_ = std::min(dt_nominal_, max_dt);
+  dt_ = landing_step(dt_nominal_, max_dt);
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   const ParticleSet& ps = active.particles;
