@@ -44,8 +44,7 @@ add_library(eisph_core STATIC ${EISPH_CORE_SOURCES})
 target_include_directories(eisph_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(eisph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt muparser::muparser ${GMSH_LIBRARY})
-target_include_directories(eisph_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR} /usr/include/suitesparse)
-target_link_libraries(eisph_core PUBLIC umfpack)
+target_include_directories(eisph_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_compile_definitions(eisph_core PUBLIC EISPH_VERSION="${PROJECT_VERSION}"
   EISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -13,6 +13,13 @@ inline ScalarFunction constant(double c) {
   return [c](double) { return c; };
 }
 
+// The paper's predictor: explicit momentum with eq. 22's fixed step (what
+// read_case makes of solver.momentum = "explicit").
+inline void use_explicit_predictor(CaseConfig& c) {
+  c.solver.momentum = MomentumScheme::explicit_predictor;
+  c.time.step = TimeStepRule::eq22;
+}
+
 // The channel 0 < y < D with walls at rest, x from 0 to length, particle spacing dx (reference length D).
 inline CaseConfig channel(double D, double length, double dx) {
   CaseConfig c;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "flow_test.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "geometry/cavity.hpp"
 #include "solver/eisph_solver.hpp"
@@ -85,10 +86,15 @@ struct CavityResult {
   double fv_u, fv_v, fv_p;     // against the FV solution
 };
 
+// The explicit predictor with eq. 22's step at C_t = courant, or (courant 0)
+// the default semi-implicit step at CFL 1.
 CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double courant = 0.2) {
   CaseConfig c = cavity_case(30);
   c.fluid.nu = 0.01;  // Re = 100
-  c.time.courant = courant;
+  if (courant > 0) {
+    eisph::testing::use_explicit_predictor(c);
+    c.time.courant = courant;
+  }
   c.solver.dummy_velocity = rule;
   c.solver.projection = scheme;
   EisphSolver solver(c);
@@ -107,9 +113,9 @@ CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double 
           l2_error(solver, read_reference("fv/cavity_re100_p_horizontal_centerline.csv", 1), Profile::p_horizontal)};
 }
 
-// The default scheme: stabilised projection, mirror rule.
+// The default scheme: stabilised projection, mirror rule, semi-implicit step.
 TEST(CavityRe100, StabilisedReachesSteadyStateCloseToGhia) {
-  const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror);
+  const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.0);
   ASSERT_TRUE(r.steady) << "not steady after " << r.steps << " steps";
   std::printf("stabilised 30 x 30: Ghia u %.4f v %.4f; FV u %.4f v %.4f p %.4f\n", r.l2_u, r.l2_v, r.fv_u, r.fv_v,
               r.fv_p);
@@ -123,7 +129,8 @@ TEST(CavityRe100, StabilisedReachesSteadyStateCloseToGhia) {
   EXPECT_LT(r.l2_v, 0.046);
 }
 
-// Its steady state does not depend on the time step.
+// Its steady state does not depend on the time step (explicit predictor,
+// C_t = 0.2 and 0.5).
 TEST(CavityRe100, StabilisedSteadyStateIndependentOfTimeStep) {
   const CavityResult fine = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.2);
   const CavityResult coarse = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.5);
@@ -134,8 +141,8 @@ TEST(CavityRe100, StabilisedSteadyStateIndependentOfTimeStep) {
   EXPECT_NEAR(fine.l2_v, coarse.l2_v, 2e-4);
 }
 
-// The paper's scheme (non-incremental projection): the known hazards of
-// design.md, asserted so that a change to them is noticed.
+// The paper's scheme (explicit predictor, non-incremental projection): the
+// known hazards of design.md, asserted so that a change to them is noticed.
 TEST(CavityRe100, PaperSchemeDependsOnTimeStepAndWallRule) {
   const CavityResult mirror = run_cavity(ProjectionScheme::nonincremental, DummyVelocityRule::mirror);
   ASSERT_TRUE(mirror.steady) << "not steady after " << mirror.steps << " steps";
@@ -161,6 +168,7 @@ TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
   for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
     CaseConfig c = cavity_case(12);
     c.solver.projection = scheme;
+    eisph::testing::use_explicit_predictor(c);
     EisphSolver solver(c);
     for (int k = 0; k < 50; ++k) solver.step();
     const auto& s = solver.state();
@@ -194,7 +202,7 @@ TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
 namespace {
 
 // The three pressure solvers reach the same steady state, for both schemes
-// (cg lags the dummies' pressure, so its transient differs).
+// (cg lags the dummies' pressure, so its transient differs); explicit predictor.
 TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
   for (const auto scheme : {ProjectionScheme::stabilised, ProjectionScheme::nonincremental}) {
     std::vector<Eigen::VectorXd> u;
@@ -202,6 +210,7 @@ TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
       CaseConfig c = cavity_case(16);
       c.solver.projection = scheme;
       c.solver.pressure_solver = solver_kind;
+      eisph::testing::use_explicit_predictor(c);
       EisphSolver solver(c);
       StepResult r;
       do {

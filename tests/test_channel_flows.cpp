@@ -38,6 +38,7 @@ TEST(ChannelFlowCouette, StartUpMatchesTheExactSeriesAtFourTimes) {
   c.geometry.left.kind = c.geometry.right.kind = EndKind::periodic;
   c.reference.velocity = U0;
   c.fluid.nu = nu;
+  c.time.dt_max = 0.005;  // as cases/couette.toml: the CFL step of U0 would be dx/U0 = 6.7 s
   EisphSolver solver(c);
   const auto pts = across(0.05, d, 31);
   const SparseMatrix sample = build_mls_interpolation(solver.particles(), solver.kernel(), pts);

@@ -52,6 +52,7 @@ CaseConfig lattice_case() {
 CaseConfig mesh_case(const std::filesystem::path& geo) {
   CaseConfig c = common();
   c.mesh.file = geo.string();
+  c.solver.pressure_stabilisation = mesh_default_pressure_stabilisation;  // as read_case sets it for [mesh]
   MeshBoundary lower, upper, inlet, outlet;
   lower.group = "lower";
   upper.group = "upper";
@@ -118,8 +119,10 @@ Mesh.Algorithm = 6;
   // Bounds: the lattice is within 1 % of u_max and 2 % in dp/dx (as in
   // test_channel_flows.cpp; measured 0.26 % and 1.5 %). The mesh's particles
   // are disordered (no two rows alike), so the kernel sums carry an error the
-  // lattice's symmetry cancels; measured: max |u_mesh - u_lattice| = 1.3 % of
-  // u_max (1.3 % from the exact profile) and dp/dx 3.3 % low. Bounds: 3 % of
+  // lattice's symmetry cancels; measured (semi-implicit step, the mesh's
+  // stabilisation 0.5): max |u_mesh - u_lattice| = 0.93 % of u_max (1.0 % from
+  // the exact profile) and dp/dx 1.6 % low (explicit predictor, 0.02: 1.3 %,
+  // 1.3 % and 3.3 %). Bounds: 3 % of
   // u_max from the lattice's profile (twice the measured, well below the 50 %
   // a wrong wall or inlet rule gives) and 5 % in dp/dx.
   EXPECT_LT(lattice_error / u_max, 0.01);

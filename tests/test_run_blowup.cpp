@@ -24,8 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // An 8 x 8 cavity at Re = 1e5 with C_t = 1: explicit convection with almost
-// no viscosity, which diverges within ~100 steps (eisph: step 97, max fluid
-// speed 29 U > 20 U; lisph with blowup_factor 2: step 52).
+// no viscosity (eisph: the explicit predictor), which diverges within ~100
+// steps (eisph: step 97, max fluid speed 29 U > 20 U; lisph with
+// blowup_factor 2: step 52).
 constexpr const char* blowing_cavity = R"toml([cavity]
 n = 8
 [fluid]
@@ -35,6 +36,7 @@ courant = 1.0
 end = 50.0
 [solver]
 method = "{}"
+{}
 [output]
 log_every = 10
 snapshot_interval = 1000.0
@@ -46,7 +48,7 @@ class RunBlowup : public testing::ScratchDirTest {
   // Runs the cavity with `overrides` into dir_/name; returns its summary.
   nlohmann::json run(const std::string& method, double blowup_factor, const std::string& name,
                      const std::vector<std::string>& overrides, int expected_status) const {
-    const fs::path file = write_file("cavity.toml", fmt::format(blowing_cavity, method, blowup_factor));
+    const fs::path file = write_file("cavity.toml", fmt::format(blowing_cavity, method, method == "eisph" ? "momentum = \"explicit\"" : "", blowup_factor));
     const CaseConfig config = read_case(file, overrides);
     EXPECT_EQ(run_case(config, dir_ / name), expected_status) << name;
     return nlohmann::json::parse(testing::read_file(dir_ / name / "summary.json"));

@@ -67,7 +67,6 @@ void ProgressReporter::log_line(const StepReport& report) {
               : fmt::format("\n  p: direct solve, residual {:.1e}", report.pressure_residual);
   if (report.momentum_iterations >= 0)
     line += fmt::format("   u: {} iterations, residual {:.1e}", report.momentum_iterations, report.momentum_residual);
-  if (report.cfl > 0) line += fmt::format("   CFL {:.3g}", report.cfl);
   const double elapsed = elapsed_seconds();
   line += fmt::format("   elapsed {}", format_duration(elapsed));
   if (const double f = progress(report); f > 0)

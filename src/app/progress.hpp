@@ -17,7 +17,6 @@ struct StepReport {
   double pressure_residual = 0;    // relative residual of the pressure solve
   int momentum_iterations = -1;    // semi-implicit momentum: Krylov iterations (-1: explicit)
   double momentum_residual = 0;
-  double cfl = 0;                  // steady mode: the pseudo-time Courant number (0: not shown)
   std::string monitor;             // more to log (mass balance, forces): a line of its own when set
 };
 

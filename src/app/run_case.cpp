@@ -288,14 +288,14 @@ class CaseRun {
         report.momentum_iterations = r.momentum.iterations;
         report.momentum_residual = r.momentum.residual;
       }
-      if (c.time.mode == TimeMode::steady) report.cfl = r.cfl;
       record(r);
       if (!std::isfinite(r.max_speed) || !std::isfinite(r.steady_residual) || r.max_speed > blowup_speed) {
         progress.log_line(report);
         progress.message(fmt::format(
             "eisph: the run blew up at step {} (t = {:.6g} s): max fluid speed {:.4g} m/s (limit {:.4g} = "
-            "output.blowup_factor x U_ref). Wrote the last good state (step {}) to {}. Try a smaller time.courant.",
-            s.step, s.time, r.max_speed, blowup_speed, last_good.step, (out_ / "fields").string()));
+            "output.blowup_factor x U_ref). Wrote the last good state (step {}) to {}. Try a smaller {}.",
+            s.step, s.time, r.max_speed, blowup_speed, last_good.step, (out_ / "fields").string(),
+            c.time.step == TimeStepRule::cfl ? "time.cfl" : "time.courant"));
         record_.status = "diverged";
         restore_placement(last_good_placement);
         write_snapshot(last_good);
@@ -356,8 +356,26 @@ class CaseRun {
     const std::string courant = fmt::format("C_t = {:g} ({})", c.time.courant,
                                             c.time.courant_from_case ? "time.courant of the case" : "the method's default");
     switch (c.solver.method) {
-      case SolverMethod::eisph:
-        return fmt::format("  method eisph (particles fixed); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant);
+      case SolverMethod::eisph: {
+        const bool implicit = c.solver.momentum == MomentumScheme::semi_implicit;
+        const std::string momentum =
+            implicit ? fmt::format("momentum semi-implicit ({}, solves to {:g})",
+                                   c.time.mode == TimeMode::steady ? "backward Euler" : to_string(c.time.scheme),
+                                   c.solver.momentum_tolerance)
+                     : std::string("momentum explicit (the paper's predictor)");
+        std::string step = c.time.step == TimeStepRule::eq22
+                               ? fmt::format("dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant)
+                               : implicit ? fmt::format("dt = min(CFL min s/|u|, d dx^2/nu) with CFL = {:g}, d = {:g}",
+                                                        c.time.cfl, c.time.viscous_number)
+                                          : fmt::format("dt = CFL min s/|u| with CFL = {:g} and eq. 22's viscous bound",
+                                                        c.time.cfl);
+        if (c.time.dt_max > 0) step += fmt::format(", at most {:g} s", c.time.dt_max);
+        if (c.time.mode == TimeMode::steady)
+          return fmt::format("  method eisph (particles fixed), steady mode: pseudo-time {}, Anderson acceleration "
+                             "(history {}); {}; at most {} steps",
+                             step, c.time.anderson_depth, momentum, c.time.max_steps);
+        return fmt::format("  method eisph (particles fixed), transient: {}; {}", step, momentum);
+      }
       case SolverMethod::lisph:
         return fmt::format("  method lisph (particles moving; neighbours, operators and pressure matrix rebuilt every "
                            "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant);

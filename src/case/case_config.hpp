@@ -141,6 +141,16 @@ inline constexpr double wcsph_default_courant = 0.5;  // see solver/wcsph_solver
 // distributions the stabilised projection blew up with anything below about
 // 0.5 (README, Non-uniform distributions).
 inline constexpr double lattice_default_pressure_stabilisation = 0.02;
+// The semi-implicit step's defaults (README, "Time stepping"): the CFL number
+// of transient runs and of the steady mode's pseudo-time (measured fastest
+// on the Re = 1000 cavities, README), the Anderson history of the
+// steady mode, the tolerance of the momentum solves, the steady mode's step limit.
+inline constexpr double transient_default_cfl = 1.0;
+inline constexpr double steady_default_cfl = 6.0;
+inline constexpr int steady_default_anderson_depth = 40;
+inline constexpr double transient_default_momentum_tolerance = 1e-5;
+inline constexpr double steady_default_momentum_tolerance = 1e-3;
+inline constexpr int steady_default_max_steps = 20000;
 inline constexpr double mesh_default_pressure_stabilisation = 0.5;
 
 struct CaseConfig {
@@ -196,25 +206,30 @@ struct CaseConfig {
                                      // paper's rule), wcsph_default_courant (wcsph)
     bool courant_from_case = false;  // time.courant was written in the case file or --set
     double end = 200.0;              // end time (s): upper bound on the run, > 0
-    double steady_tolerance = 1e-5;  // steady when max|du| L/(dt U^2) < this, > 0
-                                     // (0 disables the steady stop)
-    TimeMode mode = TimeMode::transient;
-    TimeStepRule step = TimeStepRule::eq22;
-    double cfl = 1.0;                // Courant number per particle spacing of time.step = "cfl", > 0
+    double steady_tolerance = 1e-5;  // steady when max|du| L/(dt U^2) < this, >= 0
+                                     // (0 disables the steady stop; steady mode: the
+                                     // residual of the steady equations, same units)
+    TimeMode mode = TimeMode::transient;  // time.mode: "transient" or "steady" (eisph)
+    // time.step: "cfl" (default with solver.momentum = "implicit") or "eq22"
+    // (default with "explicit", and the only rule of lisph and wcsph)
+    TimeStepRule step = TimeStepRule::cfl;
+    double cfl = transient_default_cfl;   // Courant number per particle spacing, > 0; not in
+                                          // the file: 1 (transient), steady_default_cfl (steady)
+    double viscous_number = 0.5;     // time.step = "cfl" with implicit momentum: also nu dt / dx^2 <= this, > 0
     double dt_max = 0;               // upper bound on dt (s), >= 0 (0: none)
-    TimeScheme scheme = TimeScheme::bdf2;
-    double cfl_max = 1e4;            // steady: the largest pseudo-time Courant number
-    int max_steps = 0;               // stop after this many steps, >= 0 (0: no limit)
-    int anderson_depth = 0;          // steady: Anderson acceleration of the pseudo-time steps (0: off)
-    double anderson_mixing = 1.0;
+    TimeScheme scheme = TimeScheme::bdf2;  // time.scheme of the implicit momentum (transient)
+    int max_steps = 0;               // stop after this many steps, >= 0 (0: no limit;
+                                     // steady mode: steady_default_max_steps)
+    int anderson_depth = steady_default_anderson_depth;  // steady: Anderson history, >= 0 (0: off)
   } time;
 
   // [solver]
   struct Solver {
     SolverMethod method = SolverMethod::eisph;
-    MomentumScheme momentum = MomentumScheme::explicit_predictor;
-    double momentum_tolerance = 1e-8;  // relative residual of the implicit momentum solves, in (0, 1)
-    double pressure_time_factor = 0;   // steady: dt_p = this x the CFL-1 step (0: dt_p = dt)
+    MomentumScheme momentum = MomentumScheme::semi_implicit;
+    // The implicit momentum solves' residual relative to their initial one,
+    // in (0, 1); not in the file: 1e-5 (transient), 1e-3 (steady)
+    double momentum_tolerance = transient_default_momentum_tolerance;
     // wcsph: speed of sound c (m/s) of the Tait equation; >= 10 U_ref once read
     // (Mach <= 0.1, density variations ~ 1 %); not in the file: 10 U_ref
     double sound_speed = 0;

@@ -350,11 +350,10 @@ std::vector<KeyDescriptor> make_case_keys() {
                              member(&C::time, &C::Time::step)),
       real_key("time.cfl", Interval::above(0), member(&C::time, &C::Time::cfl)),
       real_key("time.dt_max", Interval::at_least(0), member(&C::time, &C::Time::dt_max)),
+      real_key("time.viscous_number", Interval::above(0), member(&C::time, &C::Time::viscous_number)),
       word_key<TimeScheme>("time.scheme", {{"bdf2", TimeScheme::bdf2}, {"euler", TimeScheme::euler}},
                            member(&C::time, &C::Time::scheme)),
-      real_key("time.cfl_max", Interval::above(0), member(&C::time, &C::Time::cfl_max)),
       integer_key("time.anderson_depth", Interval::at_least(0), member(&C::time, &C::Time::anderson_depth)),
-      real_key("time.anderson_mixing", Interval::left_open(0, 1), member(&C::time, &C::Time::anderson_mixing)),
       integer_key("time.max_steps", Interval::at_least(0), member(&C::time, &C::Time::max_steps)),
 
       word_key<SolverMethod>("solver.method",
@@ -367,7 +366,6 @@ std::vector<KeyDescriptor> make_case_keys() {
                                 {"implicit", MomentumScheme::semi_implicit}},
                                member(&C::solver, &C::Solver::momentum)),
       real_key("solver.momentum_tolerance", Interval::open(0, 1), member(&C::solver, &C::Solver::momentum_tolerance)),
-      real_key("solver.pressure_time_factor", Interval::at_least(0), member(&C::solver, &C::Solver::pressure_time_factor)),
       real_key("solver.sound_speed", Interval::above(0), member(&C::solver, &C::Solver::sound_speed)),
       real_key("solver.pressure_stabilisation", Interval::left_open(0, 1),
                member(&C::solver, &C::Solver::pressure_stabilisation)),
@@ -960,7 +958,28 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
   }
   if (config.mesh.given() && !origins.has("solver.pressure_stabilisation"))
     config.solver.pressure_stabilisation = mesh_default_pressure_stabilisation;
-  if (method == SolverMethod::eisph) return;
+  if (method == SolverMethod::eisph) {
+    // The time stepping's defaults follow the momentum scheme and the mode.
+    const bool implicit = config.solver.momentum == MomentumScheme::semi_implicit;
+    const bool steady = config.time.mode == TimeMode::steady;
+    if (!origins.has("time.step")) config.time.step = implicit ? TimeStepRule::cfl : TimeStepRule::eq22;
+    if (!origins.has("time.cfl")) config.time.cfl = steady ? steady_default_cfl : transient_default_cfl;
+    if (!origins.has("solver.momentum_tolerance"))
+      config.solver.momentum_tolerance = steady ? steady_default_momentum_tolerance : transient_default_momentum_tolerance;
+    if (steady && !origins.has("time.max_steps")) config.time.max_steps = steady_default_max_steps;
+    if (steady && !implicit)
+      origins.fail("time.mode", "\"steady\" needs solver.momentum = \"implicit\" (its pseudo-time steps are far beyond "
+                                "the explicit predictor's stability limit)");
+    if (steady && config.time.steady_tolerance == 0)
+      origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
+    return;
+  }
+  for (const char* key : {"time.mode", "time.step", "time.cfl", "time.dt_max", "time.viscous_number", "time.scheme", "time.anderson_depth", "solver.momentum",
+                          "solver.momentum_tolerance"})
+    if (origins.has(key))
+      origins.fail(key, fmt::format("applies to solver.method = \"eisph\"; \"{}\" advances its particles with "
+                                    "eq. 22's fixed step (time.courant)", to_string(method)));
+  config.time.step = TimeStepRule::eq22;
   for (const MeshBoundary& boundary : config.mesh.boundaries)
     if (boundary.kind != MeshBoundaryKind::wall)
       origins.fail("solver.method",

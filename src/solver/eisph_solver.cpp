@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
 #include "geometry/case_particles.hpp"
-#include "solver/time_step.hpp"
 
 namespace eisph {
 
@@ -25,6 +22,23 @@ PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryC
   return PoissonSolver(std::move(system.A), std::move(system.A_s), settings, std::move(system.mean_weights));
 }
 
+ConvectiveTimeStepOptions cfl_options(const CaseConfig& config) {
+  ConvectiveTimeStepOptions options;
+  options.cfl = config.time.cfl;
+  options.dt_max = config.time.dt_max;
+  options.viscous_number = config.time.viscous_number;
+  // The explicit predictor keeps eq. 22's viscous bound instead (next_time_step).
+  if (config.solver.momentum == MomentumScheme::semi_implicit) options.nu = config.fluid.nu;
+  return options;
+}
+
+MomentumSolverOptions momentum_options(const CaseConfig::Solver& solver) {
+  MomentumSolverOptions options;
+  options.tolerance = solver.momentum_tolerance;
+  options.max_iterations = solver.max_iterations;
+  return options;
+}
+
 }  // namespace
 
 EisphSolver::EisphSolver(const CaseConfig& config)
@@ -34,6 +48,7 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       operators_(build_sph_operators(particles_, config.kernel, config.solver.pressure_gradient)),
       boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h()),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, config.solver)),
+      cfl_step_(particles_, config.reference.velocity, cfl_options(config)),
       u_ref_(config.reference.velocity),
       l_ref_(config.reference.length),
       rho_(config.fluid.rho),
@@ -41,16 +56,13 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       force_x_(config.fluid.body_force_x),
       force_y_(config.fluid.body_force_y) {
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
-  dt_ = dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
+  dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
   t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
   const auto n = static_cast<Eigen::Index>(particles_.size());
   momentum_mask_ = Eigen::VectorXd::Zero(n);
-  spacing_.assign(particles_.size(), std::numeric_limits<double>::infinity());
   for (Eigen::Index a = 0; a < n; ++a) {
-    const auto ua = static_cast<std::size_t>(a);
-    const ParticleKind k = particles_.kind[ua];
+    const ParticleKind k = particles_.kind[static_cast<std::size_t>(a)];
     if (k == ParticleKind::fluid || k == ParticleKind::outlet) momentum_mask_[a] = 1.0;
-    if (k != ParticleKind::dummy) spacing_[ua] = particles_.spacing_of(ua);
   }
   state_.u = Eigen::VectorXd::Zero(n);
   state_.v = Eigen::VectorXd::Zero(n);
@@ -64,27 +76,18 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       wall_rows_[static_cast<Eigen::Index>(k)] = 1.0;
   fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
   if (config.solver.projection == ProjectionScheme::stabilised) tau_ = config.solver.pressure_stabilisation * t_ref_;
-  if (config.solver.momentum == MomentumScheme::semi_implicit) {
-    MomentumSolverOptions options;
-    options.tolerance = config.solver.momentum_tolerance;
-    if (const char* e = std::getenv("EISPH_ILU")) {
-      options.incomplete_lu = true;
-      options.ilu_refresh = std::atoi(e);
-      if (const char* d = std::getenv("EISPH_ILU_DROP")) options.drop_tolerance = std::atof(d);
-      if (const char* f = std::getenv("EISPH_ILU_FILL")) options.fill_factor = std::atoi(f);
-    }
-    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, options);
-  }
-  cfl_ = config.time.cfl;
+  if (config.solver.momentum == MomentumScheme::semi_implicit)
+    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(config.solver));
   if (config.time.mode == TimeMode::steady && config.time.anderson_depth > 0) {
+    // Unknowns scaled by U_ref (velocities) and rho U_ref^2 (pressures).
     const auto m = static_cast<Eigen::Index>(boundary_.momentum_particles().size());
     const auto q = static_cast<Eigen::Index>(unknowns.size());
     Eigen::VectorXd weights(2 * m + q);
     weights.head(2 * m).setConstant(1.0 / (u_ref_ * u_ref_));
     weights.tail(q).setConstant(1.0 / std::pow(rho_ * u_ref_ * u_ref_, 2));
-    anderson_ = std::make_unique<AndersonAcceleration>(config.time.anderson_depth, config.time.anderson_mixing, std::move(weights));
+    anderson_ = std::make_unique<AndersonAcceleration>(config.time.anderson_depth, 1.0, std::move(weights));
   }
-  if (config.time.step == TimeStepRule::cfl) dt_ = choose_time_step();
+  dt_ = next_time_step();
   set_pressure_time(dt_);
   setup_seconds_ = seconds_since(setup_start_);
 }
@@ -93,28 +96,22 @@ void EisphSolver::set_state(FlowState state) {
   if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
     throw std::invalid_argument("EisphSolver::set_state: field sizes do not match the particles");
   state_ = std::move(state);
-  u_prev_.resize(0);  // a restart starts BDF2 again with one Euler step
+  u_prev_.resize(0);  // a restart starts BDF2 again with one backward-Euler step
   v_prev_.resize(0);
+  dt_planned_ = 0;
+  if (anderson_) anderson_->restart();
+  dt_ = next_time_step();
 }
 
-// The time step. eq22: fixed. cfl: cfl min_a s_a / |u_a| over the particles
-// with equations (walls and inlets included, so a moving lid counts from the
-// first step), never above the step of U_ref (the first steps from rest), and
-// growing by at most 20 % a step (BDF2 with variable steps is stable for
-// ratios below 1 + sqrt 2).
-double EisphSolver::choose_time_step() const {
-  const auto& t = config_.time;
-  if (t.step == TimeStepRule::eq22) return dt_eq22_;
-  double transit = particles_.dx / u_ref_;
-  for (std::size_t a = 0; a < spacing_.size(); ++a) {
-    const double speed = std::hypot(state_.u[static_cast<Eigen::Index>(a)], state_.v[static_cast<Eigen::Index>(a)]);
-    if (std::isfinite(spacing_[a]) && speed * transit > spacing_[a]) transit = spacing_[a] / speed;
-  }
-  double dt = cfl_ * transit;
-  if (config_.solver.momentum == MomentumScheme::explicit_predictor)
-    dt = std::min(dt, config_.time.courant * 0.125 * kernel_.h() * kernel_.h() / nu_);  // eq. 22's viscous bound
-  if (t.mode == TimeMode::transient && dt_planned_ > 0) dt = std::min({dt, 1.2 * dt_planned_, 2.0 * dt_prev_});
-  if (t.dt_max > 0) dt = std::min(dt, t.dt_max);
+// The step the time-step rule asks for. The explicit predictor keeps eq. 22's
+// viscous bound under the CFL rule; transient runs grow dt by at most 20 %
+// a step and at most double the last step taken (after landing on an output time).
+double EisphSolver::next_time_step() const {
+  if (config_.time.step == TimeStepRule::eq22) return dt_eq22_;
+  const bool transient = config_.time.mode == TimeMode::transient;
+  double dt = cfl_step_.next(state_.u, state_.v, transient ? dt_planned_ : 0.0);
+  if (transient && dt_prev_ > 0) dt = std::min(dt, 2 * dt_prev_);
+  if (!momentum_) dt = std::min(dt, config_.time.courant * 0.125 * kernel_.h() * kernel_.h() / nu_);
   return dt;
 }
 
@@ -151,41 +148,24 @@ void EisphSolver::explicit_predictor() {
 //   (a0 u* + a1 u^n + a2 u^{n-1}) / dt = nu L u* - div(w u*) + F   (stabilised: - 1/rho G p^n)
 //   BDF2   a0 = (1 + 2r)/(1 + r), a1 = -(1 + r), a2 = r^2/(1 + r),  w = (1 + r) u^n - r u^{n-1}
 //   Euler  a0 = 1, a1 = -1, a2 = 0,                                  w = u^n
-// The projection then takes the time dt_p = dt / a0 (BDF2: the velocity
-// correction a0/dt (u^{n+1} - u*) = -1/rho G q).
+// (BDF2's first step is Euler.) The projection then acts over dt_p = dt/a0:
+// a0/dt (u^{n+1} - u*) = -1/rho G q.
 MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
   const bool bdf2 = config_.time.mode == TimeMode::transient && config_.time.scheme == TimeScheme::bdf2 &&
                     u_prev_.size() == u.size() && dt_prev_ > 0;
   double a0 = 1, a1 = -1, a2 = 0;
-  Eigen::VectorXd wx = u, wy = v;
   if (bdf2) {
     const double r = dt_ / dt_prev_;
     a0 = (1 + 2 * r) / (1 + r);
     a1 = -(1 + r);
     a2 = r * r / (1 + r);
-    wx = (1 + r) * u - r * u_prev_;
-    wy = (1 + r) * v - r * v_prev_;
-  }
-  static const double local_floor = std::getenv("EISPH_LOCAL_DT") ? std::atof(std::getenv("EISPH_LOCAL_DT")) : -1;
-  Eigen::VectorXd bu, bv;
-  if (config_.time.mode == TimeMode::steady && local_floor > 0) {
-    // local pseudo-time steps dt_a = cfl s_a / max(|u_a|, floor U_ref)
-    Eigen::VectorXd inv_dt(u.size());
-    for (Eigen::Index a = 0; a < u.size(); ++a) {
-      const auto ua = static_cast<std::size_t>(a);
-      const double s_a = std::isfinite(spacing_[ua]) ? spacing_[ua] : particles_.dx;
-      inv_dt[a] = std::max(std::hypot(u[a], v[a]), local_floor * u_ref_) / (cfl_ * s_a);
-    }
-    momentum_->assemble(inv_dt, nu_, wx, wy);
-    bu = inv_dt.cwiseProduct(u);
-    bv = inv_dt.cwiseProduct(v);
+    momentum_->assemble(a0 / dt_, nu_, (1 + r) * u - r * u_prev_, (1 + r) * v - r * v_prev_);
   } else {
-    momentum_->assemble(a0 / dt_, nu_, wx, wy);
-    bu = -(a1 / dt_) * u;
-    bv = -(a1 / dt_) * v;
+    momentum_->assemble(a0 / dt_, nu_, u, v);
   }
+  Eigen::VectorXd bu = -(a1 / dt_) * u, bv = -(a1 / dt_) * v;
   if (bdf2) {
     bu -= (a2 / dt_) * u_prev_;
     bv -= (a2 / dt_) * v_prev_;
@@ -196,42 +176,24 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
     bu -= grad_px_ / rho_;
     bv -= grad_py_ / rho_;
   }
-  u_star_ = u;
+  u_star_ = u;  // the initial guess; out: u* with the boundary rules applied
   v_star_ = v;
   const MomentumSolveStats stats = momentum_->solve(bu, bv, u_star_, v_star_);
   dt_p = dt_ / a0;
-  if (config_.time.mode == TimeMode::steady && config_.solver.pressure_time_factor > 0) {
-    double transit = particles_.dx / u_ref_;
-    for (std::size_t a = 0; a < spacing_.size(); ++a) {
-      const double speed = std::hypot(u[static_cast<Eigen::Index>(a)], v[static_cast<Eigen::Index>(a)]);
-      if (std::isfinite(spacing_[a]) && speed * transit > spacing_[a]) transit = spacing_[a] / speed;
-    }
-    dt_p = local_floor > 0 ? config_.solver.pressure_time_factor * cfl_ * particles_.dx / u_ref_
-                           : std::min(dt_p, config_.solver.pressure_time_factor * transit);
-  }
   return stats;
 }
 
-// The residual of the discrete steady momentum equation at the current state,
-//   max_a |nu L u - div(u u) - 1/rho G p + F|_a L_ref / U_ref^2
-// over the momentum particles: what du/dt tends to as a run becomes steady.
 double EisphSolver::steady_equation_residual() const {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  const Eigen::VectorXd ru = nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
-                             (gradient_.x * state_.p) / rho_;
-  const Eigen::VectorXd rv = nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
-                             (gradient_.y * state_.p) / rho_;
-  const Eigen::ArrayXd r = ((ru.array() + force_x_).square() + (rv.array() + force_y_).square()).sqrt() * momentum_mask_.array();
-  Eigen::Index at = 0;
-  const double m = r.maxCoeff(&at);
-  if (std::getenv("EISPH_DEBUG_RESIDUAL") && state_.step % 50 == 0)
-    std::fprintf(stderr, "residual max %.3e at (%.4f, %.4f), rms %.3e\n", m * l_ref_ / (u_ref_ * u_ref_), particles_.x[static_cast<std::size_t>(at)],
-                 particles_.y[static_cast<std::size_t>(at)], std::sqrt(r.square().sum() / momentum_mask_.sum()) * l_ref_ / (u_ref_ * u_ref_));
-  return m * l_ref_ / (u_ref_ * u_ref_);
+  const Eigen::ArrayXd ru = (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
+                             (gradient_.x * state_.p) / rho_).array() + force_x_;
+  const Eigen::ArrayXd rv = (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
+                             (gradient_.y * state_.p) / rho_).array() + force_y_;
+  return ((ru.square() + rv.square()).sqrt() * momentum_mask_.array()).maxCoeff() * l_ref_ / (u_ref_ * u_ref_);
 }
 
-// The steady mode's unknowns: u and v on the momentum particles, p on the
+// Steady mode's unknowns: u and v on the momentum particles, p on the
 // pressure unknowns; every other value follows from the boundary rules.
 Eigen::VectorXd EisphSolver::pack_state() const {
   const auto& momentum = boundary_.momentum_particles();
@@ -254,53 +216,38 @@ void EisphSolver::unpack_state(const Eigen::VectorXd& x) {
   state_.p = boundary_.pressure_prolongation() * x.tail(x.size() - 2 * m) + boundary_.pressure_offset();
 }
 
-StepResult EisphSolver::take_step(double max_dt) {
-  static const double newton_below = std::getenv("EISPH_NEWTON_BELOW") ? std::atof(std::getenv("EISPH_NEWTON_BELOW")) : -1;
-  if (config_.time.mode == TimeMode::steady && residual_last_ > 0 && residual_last_ < newton_below) {
-    if (!newton_) {
-      Eigen::VectorXd weights;
-      if (poisson_.singular()) {
-        const auto& unknowns = boundary_.unknown_particles();
-        weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
-        for (std::size_t k = 0; k < unknowns.size(); ++k)
-          if (particles_.kind[static_cast<std::size_t>(unknowns[k])] == ParticleKind::fluid)
-            weights[static_cast<Eigen::Index>(k)] = particles_.volume[static_cast<std::size_t>(unknowns[k])];
-        weights /= weights.sum();
-      }
-      const auto t0 = Clock::now();
-      newton_ = std::make_unique<SteadyNewton>(particles_, laplacian_, divergence_, gradient_, boundary_,
-                                               SteadyEquations{nu_, rho_, tau_, t_ref_, force_x_, force_y_}, weights);
-      std::fprintf(stderr, "newton setup %.3f s\n", seconds_since(t0));
+// Steady mode, after the plain step: the Anderson-accelerated state from
+// x_before and the step's result, kept if its residual is below twice the
+// plain step's (else the plain step stands and the history is dropped).
+void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result) {
+  double residual = steady_equation_residual();
+  if (anderson_) {
+    const Eigen::VectorXd plain = pack_state();
+    unpack_state(anderson_->next(x_before, plain));
+    const double accelerated = steady_equation_residual();
+    if (accelerated < 2 * residual) {
+      residual = accelerated;
+    } else {
+      unpack_state(plain);
+      anderson_->restart();
+      ++anderson_rejections_;
     }
-    StepResult result;
-    const auto t0 = Clock::now();
-    const double r = newton_->step(state_.u, state_.v, state_.p);
-    std::fprintf(stderr, "newton step: residual before %.3e, J nnz %zu, factor+solve %.3f s, total %.3f s\n", r,
-                 newton_->jacobian_nonzeros(), newton_->factorisation_seconds(), seconds_since(t0));
-    ++state_.step;
-    result.steady_residual = steady_equation_residual();
-    residual_last_ = result.steady_residual;
-    result.dt = dt_;
-    return result;
   }
-  const Eigen::VectorXd x_before = anderson_ ? pack_state() : Eigen::VectorXd();
-  const Eigen::VectorXd& u = state_.u;
-  const Eigen::VectorXd& v = state_.v;
+  // The pressure change of the step, as a rate: zero at the fixed point.
+  const double pressure_rate = q_all_.cwiseAbs().maxCoeff() / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
+  result.steady_residual = std::max(residual, pressure_rate);
+}
+
+StepResult EisphSolver::take_step(double max_dt) {
   const bool stabilised = config_.solver.projection == ProjectionScheme::stabilised;
   const bool steady_mode = config_.time.mode == TimeMode::steady;
+  const Eigen::VectorXd x_before = steady_mode ? pack_state() : Eigen::VectorXd();
   StepResult result;
-  if (state_.step > 0) {
-    if (steady_mode && residual_last_ > 0) {
-      // Switched evolution relaxation: the pseudo-time Courant number grows as
-      // the steady residual falls, cfl = cfl_0 r_0 / r, at most doubling a step.
-      const double target = config_.time.cfl * residual_first_ / residual_last_;
-      cfl_ = std::clamp(target, 0.5 * cfl_, 2 * cfl_);
-      cfl_ = std::clamp(cfl_, config_.time.cfl, config_.time.cfl_max);
-    }
-    dt_ = choose_time_step();
-  }
+  if (state_.step > 0) dt_ = next_time_step();
   dt_planned_ = dt_;
   dt_ = landing_step(dt_, max_dt);  // on the next output time
+  const Eigen::VectorXd& u = state_.u;
+  const Eigen::VectorXd& v = state_.v;
 
   // 1. Predictor.
   auto start = Clock::now();
@@ -337,21 +284,10 @@ StepResult EisphSolver::take_step(double max_dt) {
   q_all_ = boundary_.pressure_prolongation() * q_;
   Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * (gradient_.x * q_all_);
   Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * (gradient_.y * q_all_);
-  static const bool rotational = std::getenv("EISPH_ROTATIONAL") != nullptr;
-  static const bool pcd = std::getenv("EISPH_PCD") != nullptr;
-  if (rotational || pcd) {
-    Eigen::VectorXd qq = q_ - (nu_ * dt_p) * rhs_.cwiseProduct(fluid_rows_);
-    if (pcd) {
-      const Eigen::VectorXd phi = dt_p * q_all_;
-      qq -= (boundary_.unknown_rows() * (divergence_.x * u.cwiseProduct(phi) + divergence_.y * v.cwiseProduct(phi))).cwiseProduct(fluid_rows_);
-    }
-    q_all_ = boundary_.pressure_prolongation() * qq;
-  }
   boundary_.apply_velocity(u_new, v_new);
   const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * momentum_mask_.array();
   result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
-  result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
-  if (momentum_ && config_.time.scheme == TimeScheme::bdf2 && !steady_mode) {
+  if (momentum_ && !steady_mode && config_.time.scheme == TimeScheme::bdf2) {
     u_prev_ = u;
     v_prev_ = v;
   }
@@ -362,31 +298,9 @@ StepResult EisphSolver::take_step(double max_dt) {
   else state_.p = q_all_ + boundary_.pressure_offset();
   state_.time += dt_;
   ++state_.step;
-  if (steady_mode) {
-    double residual = steady_equation_residual();
-    static const double start_below = std::getenv("EISPH_AA_START") ? std::atof(std::getenv("EISPH_AA_START")) : 1e300;
-    static const double guard = std::getenv("EISPH_AA_GUARD") ? std::atof(std::getenv("EISPH_AA_GUARD")) : 2.0;
-    if (anderson_ && residual < start_below) {
-      // Safeguarded Anderson acceleration: the accelerated state is kept only
-      // if its residual is below guard x the plain step's; else the plain
-      // step stands and the history is dropped.
-      const Eigen::VectorXd plain = pack_state();
-      unpack_state(anderson_->next(x_before, plain));
-      const double accelerated = steady_equation_residual();
-      if (accelerated < guard * residual) {
-        residual = accelerated;
-      } else {
-        unpack_state(plain);
-        anderson_->restart();
-        ++anderson_rejections_;
-      }
-    }
-    result.steady_residual = residual;
-    if (residual_first_ < 0) residual_first_ = residual;
-    residual_last_ = residual;
-  }
+  if (steady_mode) accelerate(x_before, result);
+  result.max_speed = ((state_.u.array().square() + state_.v.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
   result.dt = dt_;
-  result.cfl = cfl_;
   times_.projection += seconds_since(start);
   return result;
 }
@@ -395,9 +309,9 @@ StepResult EisphSolver::take_step(double max_dt) {
 // velocity rule, so D~G is the divergence of the pressure-gradient
 // correction as the projection applies it), the increment q = p^{n+1} - p^n
 // solves
-//   fluid rows  A q = omega [ rho/dt D u* - tau/dt Q p^n ]
+//   fluid rows  A q = omega [ rho/dt_p D u* - tau/dt_p Q p^n ]
 //   wall rows   A q = omega [ - L p^n ]
-// At steady state (q = 0) this gives, whatever dt is,
+// At steady state (q = 0) this gives, whatever dt_p is,
 //   rho (grad p) = the predictor's forces,  D u = tau/rho Q p  on fluid rows,
 //   L p = 0 on wall rows,
 // i.e. the paper's steady state with the fixed time tau in place of dt, and
@@ -406,8 +320,8 @@ StepResult EisphSolver::take_step(double max_dt) {
 // are what makes the plain incremental scheme drift. tau is a fraction of
 // the time-step scale of eq. 22, so the stabilisation D u = tau/rho Q p
 // vanishes with h (pressure stabilisation in the sense of Brezzi-Pitkaranta).
-// omega = min(1, dt/tau) under-relaxes when dt < tau (the increment is
-// unstable for tau > 2 dt without it).
+// omega = min(1, dt_p/tau) under-relaxes when dt_p < tau (the increment is
+// unstable for tau > 2 dt_p without it).
 void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs, double dt_p) {
   const Eigen::VectorXd lp = boundary_.unknown_rows() * (laplacian_ * state_.p);  // L p^n (dummies hold P q)
   boundary_.apply_homogeneous(grad_px_, grad_py_);                                // B G p^n

@@ -1,15 +1,37 @@
-// The Eulerian ISPH solver: particles fixed in space, so Setup builds the
-// neighbour pairs, every SPH operator and the pressure solver once, and a
-// time step is a few sparse products and one solve with a fixed matrix:
-//   1. predictor   u* = u^n + dt [nu L u^n - D(u^n u^n) + F]  (- dt/rho G p^n)
-//   2. Poisson     A q = rho/dt D u*  (+ the stabilisation source)
-//   3. projection  u^{n+1} = u* - dt/rho G q,  p^{n+1} = q or p^n + q
+// The Eulerian ISPH solver. Particles are fixed, so Setup builds the
+// neighbour pairs, every SPH operator (D eq. 17, G, L eqs. 19-20), the
+// boundary maps and the pressure solver once. A step (take_step):
+//   0. dt          time.step = "cfl": cfl min_a s_a/|u_a| on the current
+//                  velocity (solver/time_step.hpp); "eq22": the paper's fixed
+//                  C_t min(0.4 h/U, 0.125 h^2/nu)
+//   1. predictor   solver.momentum = "implicit" (default; solver/implicit_momentum.hpp):
+//                    (a0 u* + a1 u^n + a2 u^{n-1})/dt + div(w u*) - nu L u* = F - 1/rho G p^n
+//                  BDF2 with the extrapolated convecting velocity w (transient),
+//                  backward Euler with w = u^n (steady pseudo-time);
+//                  "explicit" (the paper's): u* = u^n + dt [nu L u^n - div(u^n u^n) + F - 1/rho G p^n]
+//   2. Poisson     A q = rho/dt_p D u* (+ the stabilisation source), dt_p = dt/a0
+//                  the time the velocity correction acts over (add_stabilised_source)
+//   3. projection  u^{n+1} = u* - dt_p/rho G q,   p^{n+1} = p^n + q (stabilised) or q (paper)
 // with the boundary conditions (walls, inlets, outlets; boundary/) applied to
-// u* and u^{n+1}, and p = P q + p_fixed. See step() and add_stabilised_source()
-// for the two projection schemes.
+// u* and u^{n+1}, and p = P q + p_fixed. (The paper's projection has no
+// - 1/rho G p^n in the predictor.)
+//
+// Steady mode (time.mode = "steady"): the step is a backward-Euler
+// pseudo-time step at a fixed Courant number, and the sequence of steps is a
+// fixed-point iteration whose fixed point is the steady state (q = 0,
+// u* = u^n: exactly the equations time marching tends to; the stabilised
+// scheme's do not depend on dt). It is accelerated by Anderson mixing
+// (solver/anderson_acceleration.hpp) of the unknowns (u, v on the momentum
+// particles, p on the pressure unknowns), safeguarded: an accelerated state
+// whose residual is more than twice the plain step's is dropped for the
+// plain one. The residual is that of the steady equations,
+//   max over fluid and outlet particles of |nu L u - div(u u) - 1/rho G p + F| L/U^2,
+// what du/dt tends to; the run is steady when it and the pressure change of
+// the step (|q|/dt_p L/(rho U^3)) are both below time.steady_tolerance.
 #pragma once
 
 #include <chrono>
+#include <memory>
 
 #include <Eigen/Core>
 
@@ -21,17 +43,16 @@
 #include "operators/operator_set.hpp"
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
+#include "solver/anderson_acceleration.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/implicit_momentum.hpp"
-#include "solver/anderson_acceleration.hpp"
-#include "solver/steady_newton.hpp"
+#include "solver/time_step.hpp"
 
 namespace eisph {
 
 class EisphSolver final : public FlowSolver {
  public:
   explicit EisphSolver(const CaseConfig& config);
-
 
   SolverMethod method() const override { return SolverMethod::eisph; }
   const ParticleSet& particles() const override { return particles_; }
@@ -51,11 +72,26 @@ class EisphSolver final : public FlowSolver {
   std::size_t neighbour_pairs() const override { return pairs_.size(); }
   // Gradient correction: rows whose moment matrix was near-singular and kept grad W.
   std::size_t uncorrected_gradient_rows() const { return operators_.uncorrected_rows; }
+  // Steady mode: accelerated states dropped by the safeguard.
+  long anderson_rejections() const { return anderson_rejections_; }
+  // The residual of the discrete steady momentum equation at the current
+  // state, max_a |nu L u - div(u u) - 1/rho G p + F|_a L/U^2 over the fluid
+  // and outlet particles.
+  double steady_equation_residual() const;
 
  protected:
   StepResult take_step(double max_dt) override;
 
  private:
+  double next_time_step() const;
+  void set_pressure_time(double dt_p);
+  void explicit_predictor();
+  MomentumSolveStats implicit_predictor(double& dt_p);
+  void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
+  void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
+  Eigen::VectorXd pack_state() const;
+  void unpack_state(const Eigen::VectorXd& x);
+
   // First member, so that setup_seconds() covers the whole construction.
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
   CaseConfig config_;
@@ -67,19 +103,10 @@ class EisphSolver final : public FlowSolver {
   const VectorOperator& gradient_ = operators_.gradient;      // G (difference form, or the paper's eq. 16)
   const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
   BoundaryConditions boundary_;
-  PoissonSolver poisson_;                 // A = S L P, fixed
-  std::unique_ptr<ImplicitMomentum> momentum_;  // solver.momentum = "implicit"
-  std::unique_ptr<AndersonAcceleration> anderson_;  // steady mode
-  std::unique_ptr<SteadyNewton> newton_;
-  long anderson_rejections_ = 0;
-  Eigen::VectorXd pack_state() const;
-  void unpack_state(const Eigen::VectorXd& x);
-  void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
-  double choose_time_step() const;
-  void set_pressure_time(double dt_p);
-  void explicit_predictor();
-  MomentumSolveStats implicit_predictor(double& dt_p);
-  double steady_equation_residual() const;
+  PoissonSolver poisson_;                              // A = S L P, fixed
+  std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"
+  std::unique_ptr<AndersonAcceleration> anderson_;     // steady mode
+  ConvectiveTimeStep cfl_step_;                        // time.step = "cfl"
 
   double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
@@ -88,8 +115,7 @@ class EisphSolver final : public FlowSolver {
   double dt_prev_ = 0;                    // the step before (BDF2)
   double dt_eq22_ = 0;                    // eq. 22's step
   double dt_planned_ = 0;                 // the last step the CFL rule asked for (before landing on an output time)
-  double cfl_ = 1, residual_first_ = -1, residual_last_ = -1;  // steady pseudo-time
-  std::vector<double> spacing_;           // s_a of the non-dummy particles (CFL), + inf for dummies
+  long anderson_rejections_ = 0;
   Eigen::VectorXd u_prev_, v_prev_;       // u^{n-1} (BDF2)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)

@@ -34,12 +34,14 @@ struct FlowState {
 };
 
 struct StepResult {
-  double steady_residual = 0;  // max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid and outlet particles
+  // Transient: max_a |u^{n+1} - u^n| L_ref / (dt U_ref^2) over fluid and
+  // outlet particles. Steady mode (eisph): the residual of the steady
+  // equations (solver/eisph_solver.hpp), in the same units.
+  double steady_residual = 0;
   double max_speed = 0;        // max |u| over fluid and outlet particles
   PoissonSolveStats poisson;
   MomentumSolveStats momentum;  // semi-implicit momentum: both components' solves
   double dt = 0;                // the step taken
-  double cfl = 0;               // steady mode: the pseudo-time Courant number of the step
 };
 
 // Wall-clock seconds spent in each fractional step, summed over the run.

@@ -18,13 +18,7 @@ bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
 }  // namespace
 
 struct ImplicitMomentum::Krylov {
-  Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> jacobi;
-  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>> ilu;
-  template <class F>
-  void visit(bool use_ilu, F f) {
-    if (use_ilu) f(ilu);
-    else f(jacobi);
-  }
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> solver;
 };
 
 ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
@@ -80,21 +74,13 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   T_.setFromTriplets(t.begin(), t.end());
 
 
-  krylov_->ilu.preconditioner().setDroptol(options_.drop_tolerance);
-  krylov_->ilu.preconditioner().setFillfactor(options_.fill_factor);
-  krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
-    solver.setTolerance(options_.tolerance);
-    solver.setMaxIterations(options_.max_iterations);
-  });
+  krylov_->solver.setTolerance(options_.tolerance);
+  krylov_->solver.setMaxIterations(options_.max_iterations);
 }
 
 ImplicitMomentum::~ImplicitMomentum() = default;
 
 void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
-  assemble(Eigen::VectorXd::Constant(K_.rows(), diagonal), nu, wx, wy);
-}
-
-void ImplicitMomentum::assemble(const Eigen::VectorXd& diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
   const double* l = laplacian_.valuePtr();
   const double* dx = divergence_.x.valuePtr();
   const double* dy = divergence_.y.valuePtr();
@@ -104,20 +90,13 @@ void ImplicitMomentum::assemble(const Eigen::VectorXd& diagonal, double nu, cons
     const int b = K_column_[e];
     k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
   }
-  for (std::size_t a = 0; a < K_diagonal_.size(); ++a)
-    if (K_diagonal_[a] >= 0) k[K_diagonal_[a]] += diagonal[static_cast<Eigen::Index>(a)];
+  for (const Eigen::Index d : K_diagonal_)
+    if (d >= 0) k[d] += diagonal;
   Eigen::Map<Eigen::VectorXd>(A_.valuePtr(), A_.nonZeros()) =
       T_ * Eigen::Map<const Eigen::VectorXd>(K_.valuePtr(), K_.nonZeros());
-  // The solvers refer to A_, whose values change in place: only the
-  // preconditioner is recomputed (ILU: every ilu_refresh-th time).
-  const bool refresh = !options_.incomplete_lu || assemblies_ % std::max(1, options_.ilu_refresh) == 0;
-  ++assemblies_;
-  if (refresh)
-    krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
-      solver.compute(A_);
-      if (solver.info() != Eigen::Success)
-        throw std::runtime_error("implicit momentum: the preconditioner of the momentum matrix failed");
-    });
+  krylov_->solver.compute(A_);  // the diagonal preconditioner of the new values
+  if (krylov_->solver.info() != Eigen::Success)
+    throw std::runtime_error("implicit momentum: the preconditioner of the momentum matrix failed");
 }
 
 double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi,
@@ -136,11 +115,10 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
   const Eigen::VectorXd r0 = rhs_ - A_ * x_;
   const double norm = r0.norm();
-  if (norm > 0.0)
-    krylov_->visit(options_.incomplete_lu, [&](auto& solver) {
-      x_ += solver.solve(r0);
-      iterations += static_cast<int>(solver.iterations());
-    });
+  if (norm > 0.0) {
+    x_ += krylov_->solver.solve(r0);
+    iterations += static_cast<int>(krylov_->solver.iterations());
+  }
   if (!x_.allFinite()) throw std::runtime_error("implicit momentum: non-finite velocity from the momentum solve");
   phi = boundary_.velocity_prolongation() * x_ + offset;
   return norm == 0.0 ? 0.0 : (A_ * x_ - rhs_).norm() / norm;  // relative to the initial residual

@@ -17,7 +17,11 @@
 //   -nu L_ab + Dx_ab w_x,b + Dy_ab w_y,b
 // entry by entry, and A's values are a fixed linear map of K's
 // (A.values = T K.values, T built once from E). A step costs a few passes
-// over the pair list, then BiCGSTAB with an incomplete LU (ILUT) of A.
+// over the pair list, then BiCGSTAB with the diagonal of A as preconditioner,
+// for the correction from the previous values. (An incomplete LU, Eigen's
+// ILUT, cut the iterations from about 28 to 4 at CFL 8 on the 110 x 110
+// cavity, but its set-up cost more than it saved even when rebuilt only
+// every 20 steps: 20 ms against 15 ms a step.)
 #pragma once
 
 #include <Eigen/Core>
@@ -29,16 +33,8 @@
 namespace eisph {
 
 struct MomentumSolverOptions {
-  double tolerance = 1e-6;  // |A x - b| / |A x0 - b| of each component's solve (x0: the previous values)
+  double tolerance = 1e-5;  // |A x - b| / |A x0 - b| of each component's solve (x0: the previous values)
   int max_iterations = 500;
-  // The preconditioner: the diagonal of A (rebuilt every step), or an
-  // incomplete LU (ILUT: entries below drop_tolerance x the row norm dropped,
-  // at most fill_factor x the row's count kept), rebuilt every
-  // ilu_refresh-th assembly and kept in between (A changes slowly).
-  bool incomplete_lu = false;
-  double drop_tolerance = 1e-3;
-  int fill_factor = 1;
-  int ilu_refresh = 10;
 };
 
 struct MomentumSolveStats {
@@ -56,8 +52,6 @@ class ImplicitMomentum {
 
   // K = diagonal I - nu L + C(w) and A = S_M K E, with its preconditioner.
   void assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy);
-  // The same with a diagonal per particle (local pseudo-time steps: 1/dt_a).
-  void assemble(const Eigen::VectorXd& diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy);
 
   // Solves both components: b_u, b_v over all particles (only the momentum
   // particles' rows are used); u, v in: all particles' previous values (the
@@ -86,7 +80,6 @@ class ImplicitMomentum {
   SparseMatrix T_;                       // A.values = T K.values
   struct Krylov;
   std::unique_ptr<Krylov> krylov_;
-  long assemblies_ = 0;
   Eigen::VectorXd x_, rhs_;
 };
 

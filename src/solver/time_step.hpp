@@ -1,10 +1,20 @@
-// Time-step control (paper, eq. 22):
-//   dt = C_t min(0.4 h / U_ref, 0.125 h^2 / nu)
-// the first bound the convective (CFL) limit, the second the viscous one.
+// Time-step control.
+//   eq. 22 (the paper's, fixed):  dt = C_t min(0.4 h / U_ref, 0.125 h^2 / nu)
+//     the first bound the convective (CFL) limit, the second the viscous one;
+//   the CFL rule (time.step = "cfl", adaptive): dt = cfl min_a s_a / |u_a|
+//     on the current velocity (ConvectiveTimeStep), for the semi-implicit
+//     step, which has no viscous limit.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "particles/particle_set.hpp"
 
 namespace eisph {
 
@@ -23,6 +33,65 @@ inline double wcsph_time_step(double courant, double h, double sound_speed, doub
   if (!(sound_speed > 0)) throw std::invalid_argument("time step: the speed of sound must be > 0");
   return eisph_time_step(courant, h, sound_speed + u_ref, nu);
 }
+
+// dt = min(cfl min_a s_a / |u_a|, d dx^2 / nu) over the particles with
+// equations (walls and inlets too, so that a moving lid counts from the first
+// step), never longer than cfl dx / U_ref (a start from rest) nor than
+// dt_max (> 0), and, when a previous step is given, at most growth times it.
+// The semi-implicit step is stable without the viscous bound, but the
+// projection's pressure converges slowly where nu dt / dx^2 >> 1 (its
+// increment acts over dt while the viscous response is faster). Measured on
+// a Re = 1 channel (inlet, outlet, dx = D/16), steps to a steady residual of
+// 1e-5: 665 at d = 1, 423 at d = 0.5, 306 at d = 0.3; at nu dt/dx^2 = 13
+// (no bound) the residual was still 5e-4 after 180 steps. The steady mode's
+// cylinder (Re = 10) took 758 pseudo-time steps without the bound and 176
+// with d = 0.5 or 1.
+struct ConvectiveTimeStepOptions {
+  double cfl = 1.0;
+  double viscous_number = 0.5;  // d, > 0
+  double nu = 0;                // kinematic viscosity (0: no viscous bound)
+  double dt_max = 0;            // 0: no bound
+  double growth = 1.2;          // transient runs: BDF2 with variable steps is stable for ratios below 1 + sqrt 2
+};
+
+class ConvectiveTimeStep {
+ public:
+  ConvectiveTimeStep(const ParticleSet& particles, double u_ref, ConvectiveTimeStepOptions options)
+      : options_(options), start_transit_(particles.dx / u_ref) {
+    if (!(options.cfl > 0) || !(u_ref > 0) || !(options.viscous_number > 0))
+      throw std::invalid_argument("CFL time step: cfl, the viscous number and U_ref must be > 0");
+    if (options.nu > 0) viscous_dt_ = options.viscous_number * particles.dx * particles.dx / options.nu;
+    for (std::size_t a = 0; a < particles.size(); ++a)
+      if (particles.kind[a] != ParticleKind::dummy) {
+        index_.push_back(static_cast<Eigen::Index>(a));
+        spacing_.push_back(particles.spacing_of(a));
+      }
+  }
+  // min_a s_a / |u_a|, at most dx / U_ref.
+  double transit_time(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
+    double transit = start_transit_;
+    for (std::size_t k = 0; k < index_.size(); ++k) {
+      const double speed = std::hypot(u[index_[k]], v[index_[k]]);
+      if (speed * transit > spacing_[k]) transit = spacing_[k] / speed;
+    }
+    return transit;
+  }
+  // previous <= 0: no growth bound (the first step, or steady pseudo-time).
+  double next(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double previous) const {
+    double dt = std::min(options_.cfl * transit_time(u, v), viscous_dt_);
+    if (previous > 0) dt = std::min(dt, options_.growth * previous);
+    if (options_.dt_max > 0) dt = std::min(dt, options_.dt_max);
+    return dt;
+  }
+  double cfl() const { return options_.cfl; }
+
+ private:
+  ConvectiveTimeStepOptions options_;
+  double start_transit_;
+  double viscous_dt_ = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Index> index_;
+  std::vector<double> spacing_;
+};
 
 // The step that lands on an output time max_dt ahead: dt itself while at
 // least two steps are left; the half of what is left when it is between one
