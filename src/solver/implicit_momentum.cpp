@@ -121,7 +121,10 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   }
   if (!x_.allFinite()) throw std::runtime_error("implicit momentum: non-finite velocity from the momentum solve");
   phi = boundary_.velocity_prolongation() * x_ + offset;
-  return norm == 0.0 ? 0.0 : (A_ * x_ - rhs_).norm() / norm;  // relative to the initial residual
+  // Relative to the initial residual; a residual at round-off level of |b|
+  // counts as converged (near a steady state the change itself is that small).
+  const double residual = (A_ * x_ - rhs_).norm();
+  return residual <= 1e-13 * rhs_.norm() ? 0.0 : residual / norm;
 }
 
 MomentumSolveStats ImplicitMomentum::solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
