@@ -974,11 +974,11 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
       origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
     return;
   }
-  for (const char* key : {"time.mode", "time.step", "time.cfl", "time.dt_max", "time.viscous_number", "time.scheme", "time.anderson_depth", "solver.momentum",
-                          "solver.momentum_tolerance"})
-    if (origins.has(key))
-      origins.fail(key, fmt::format("applies to solver.method = \"eisph\"; \"{}\" advances its particles with "
-                                    "eq. 22's fixed step (time.courant)", to_string(method)));
+  // lisph and wcsph advance their particles with eq. 22's fixed step
+  // (time.courant) in time: the eisph-only time keys of a shared case file
+  // (time.mode, time.step, time.cfl, time.viscous_number, time.scheme,
+  // time.anderson_depth, solver.momentum) do not apply to them.
+  config.time.mode = TimeMode::transient;
   config.time.step = TimeStepRule::eq22;
   for (const MeshBoundary& boundary : config.mesh.boundaries)
     if (boundary.kind != MeshBoundaryKind::wall)
