@@ -180,6 +180,10 @@ struct RunRecord {
   long poisson_iterations_total = 0;
   int poisson_iterations_max = 0;
   double poisson_residual_max = 0, incompatible_max = 0;
+  long momentum_iterations_total = 0;
+  int momentum_iterations_max = 0;
+  double momentum_residual_max = 0;
+  double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;
   std::vector<SurfaceForce> forces;  // at the last monitor
   MassBalance mass;
   double mass_imbalance_max_late = 0;  // max |imbalance| over the second half of the run
@@ -442,6 +446,13 @@ class CaseRun {
     record_.poisson_iterations_max = std::max(record_.poisson_iterations_max, r.poisson.iterations);
     record_.poisson_residual_max = std::max(record_.poisson_residual_max, r.poisson.residual);
     record_.incompatible_max = std::max(record_.incompatible_max, r.poisson.incompatible);
+    record_.momentum_iterations_total += r.momentum.iterations;
+    record_.momentum_iterations_max = std::max(record_.momentum_iterations_max, r.momentum.iterations);
+    record_.momentum_residual_max = std::max(record_.momentum_residual_max, r.momentum.residual);
+    if (r.dt > 0) {
+      record_.dt_min = std::min(record_.dt_min, r.dt);
+      record_.dt_max = std::max(record_.dt_max, r.dt);
+    }
   }
 
   // A VTK snapshot and the restart checkpoint of the same state.
@@ -613,6 +624,8 @@ class CaseRun {
           {"total", particles.size()}}},
         {"neighbour_pairs", solver_.neighbour_pairs()},
         {"dt", solver_.dt()},
+        {"dt_min", record_.dt_max > 0 ? record_.dt_min : solver_.dt()},
+        {"dt_max", record_.dt_max > 0 ? record_.dt_max : solver_.dt()},
         {"steps", s.step},
         {"restarted_from_step", restart_step_},
         {"simulated_time", s.time},
@@ -643,6 +656,13 @@ class CaseRun {
           {"pressure_level", solver_.pressure_singular()
                                  ? "closed domain: p fixed by zero mean over fluid particles; incompatible part of the source removed"
                                  : "set by the outlet pressure"}}},
+        {"momentum_solver",
+         {{"kind", config_.solver.momentum == MomentumScheme::semi_implicit ? "BiCGSTAB, diagonal preconditioner"
+                                                                               : "none (explicit predictor)"},
+          {"tolerance", config_.solver.momentum_tolerance},
+          {"iterations_mean", static_cast<double>(record_.momentum_iterations_total) / steps},
+          {"iterations_max", record_.momentum_iterations_max},
+          {"residual_max", record_.momentum_residual_max}}},
         {"scheme",
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
@@ -651,6 +671,14 @@ class CaseRun {
           {"mirror_points_interpolated", solver_.interpolated_mirror_points()},
           {"courant", config_.time.courant},
           {"courant_from_case", config_.time.courant_from_case},
+          {"momentum", to_string(config_.solver.momentum)},
+          {"time_mode", to_string(config_.time.mode)},
+          {"time_step", to_string(config_.time.step)},
+          {"time_scheme", config_.time.mode == TimeMode::steady ? "euler" : to_string(config_.time.scheme)},
+          {"cfl", config_.time.cfl},
+          {"viscous_number", config_.time.viscous_number},
+          {"dt_max_setting", config_.time.dt_max},
+          {"anderson_depth", config_.time.mode == TimeMode::steady ? config_.time.anderson_depth : 0},
           {"pressure_stabilisation", config_.solver.pressure_stabilisation},
           {"h_over_dx", config_.kernel.h_over_dx},
           {"eta_over_h", config_.kernel.eta_over_h},

@@ -100,6 +100,7 @@ void EisphSolver::set_state(FlowState state) {
   v_prev_.resize(0);
   dt_planned_ = 0;
   if (anderson_) anderson_->restart();
+  accepted_residual_ = std::numeric_limits<double>::infinity();
   dt_ = next_time_step();
 }
 
@@ -218,21 +219,23 @@ void EisphSolver::unpack_state(const Eigen::VectorXd& x) {
 
 // Steady mode, after the plain step: the Anderson-accelerated state from
 // x_before and the step's result, kept if its residual is below twice the
-// plain step's (else the plain step stands and the history is dropped).
+// last accepted one (else the plain step stands and the history is dropped).
 void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result) {
-  double residual = steady_equation_residual();
+  double residual;
   if (anderson_) {
     const Eigen::VectorXd plain = pack_state();
     unpack_state(anderson_->next(x_before, plain));
-    const double accelerated = steady_equation_residual();
-    if (accelerated < 2 * residual) {
-      residual = accelerated;
-    } else {
+    residual = steady_equation_residual();
+    if (!(residual < 2 * accepted_residual_)) {
       unpack_state(plain);
       anderson_->restart();
       ++anderson_rejections_;
+      residual = steady_equation_residual();
     }
+  } else {
+    residual = steady_equation_residual();
   }
+  accepted_residual_ = residual;
   // The pressure change of the step, as a rate: zero at the fixed point.
   const double pressure_rate = q_all_.cwiseAbs().maxCoeff() / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
   result.steady_residual = std::max(residual, pressure_rate);

@@ -23,7 +23,7 @@
 // scheme's do not depend on dt). It is accelerated by Anderson mixing
 // (solver/anderson_acceleration.hpp) of the unknowns (u, v on the momentum
 // particles, p on the pressure unknowns), safeguarded: an accelerated state
-// whose residual is more than twice the plain step's is dropped for the
+// whose residual is more than twice the last step's is dropped for the
 // plain one. The residual is that of the steady equations,
 //   max over fluid and outlet particles of |nu L u - div(u u) - 1/rho G p + F| L/U^2,
 // what du/dt tends to; the run is steady when it and the pressure change of
@@ -31,6 +31,7 @@
 #pragma once
 
 #include <chrono>
+#include <limits>
 #include <memory>
 
 #include <Eigen/Core>
@@ -116,6 +117,7 @@ class EisphSolver final : public FlowSolver {
   double dt_eq22_ = 0;                    // eq. 22's step
   double dt_planned_ = 0;                 // the last step the CFL rule asked for (before landing on an output time)
   long anderson_rejections_ = 0;
+  double accepted_residual_ = std::numeric_limits<double>::infinity();  // steady mode: the last step's residual
   Eigen::VectorXd u_prev_, v_prev_;       // u^{n-1} (BDF2)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)
