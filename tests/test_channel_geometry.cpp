@@ -337,7 +337,7 @@ ChannelGeometry cylinder_channel() {
   g.left.kind = EndKind::inlet;
   g.left.inlet_u = constant(0.2);
   g.right.kind = EndKind::outlet;
-  g.bodies.push_back({"cylinder", 0.15, 0.25, 0.05, 0, 0});
+  g.bodies.push_back({"cylinder", 0.15, 0.25, 0.05, 0, 0, {}});
   return g;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -16,6 +17,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis/periodic_signal.hpp"
 #include "app/progress.hpp"
 #include "case/run_size.hpp"
 #include "geometry/channel.hpp"
@@ -315,10 +317,9 @@ class CaseRun {
         record_.steady_time = s.time;
         record_.status = "steady";
       }
-      if (s.step % c.output.log_every == 0 || steady) {
-        monitor(s, report);
-        progress.log_line(report);
-      }
+      const bool log_now = s.step % c.output.log_every == 0 || steady;
+      if (log_now || s.step % c.output.forces_every == 0) monitor(s, report);
+      if (log_now) progress.log_line(report);
       write_timed_profiles(s);
       progress.update_bar(report);
       if (s.time >= next_snapshot - 1e-9 * c.time.end) {
@@ -342,6 +343,7 @@ class CaseRun {
     write_profiles(final_state, "");
     write_surface_pressure(final_state);
     const double wall = progress.elapsed_seconds();
+    analyse_shedding(progress);
     write_summary(final_state, wall);
     if (solver_.particles_move()) progress.message(loss_line());
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
@@ -505,7 +507,15 @@ class CaseRun {
       forces_log_.row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
                                   s.step, f.group, f.pressure_x, f.pressure_y, f.viscous_x, f.viscous_y, f.x(), f.y(),
                                   f.x() / dynamic, f.y() / dynamic));
-      if (is_body(f.group)) text += fmt::format("{}: Cd = {:.5g}, Cl = {:.4g}   ", f.group, f.x() / dynamic, f.y() / dynamic);
+      if (!is_body(f.group)) continue;
+      text += fmt::format("{}: Cd = {:.5g}, Cl = {:.4g}   ", f.group, f.x() / dynamic, f.y() / dynamic);
+      ForceHistory& h = histories_[f.group];
+      if (h.t.empty() || s.time > h.t.back()) {  // the final state may repeat the last row
+        h.t.push_back(s.time);
+        h.step.push_back(static_cast<double>(s.step));
+        h.cd.push_back(f.x() / dynamic);
+        h.cl.push_back(f.y() / dynamic);
+      }
     }
     if (solver_.particles_move()) {
       const ParticleLoss loss = solver_.particle_loss();
@@ -526,6 +536,51 @@ class CaseRun {
                           record_.mass.imbalance());
     }
     report.monitor = text;
+  }
+
+  // Vortex shedding (transient runs): the Strouhal number and the Cd and Cl
+  // statistics of each body over the settled periodic part of its force
+  // history (the rows of forces.csv; analysis/periodic_signal.hpp), for the
+  // summary and the run's last lines.
+  void analyse_shedding(ProgressReporter& progress) {
+    if (config_.time.mode != TimeMode::transient) return;
+    const double u = solver_.reference_velocity(), l = solver_.reference_length();
+    const double seconds_per_step = solver_.phase_times().total() / steps_taken();
+    for (const auto& body : domain_.bodies) {
+      const auto it = histories_.find(body);
+      if (it == histories_.end()) continue;
+      const ForceHistory& h = it->second;
+      const PeriodicSignal cl = analyse_periodic_signal(h.t, h.cl);
+      json j = {{"periodic", cl.periodic}, {"message", cl.message}, {"samples", h.t.size()},
+                {"crossings_found", cl.crossings_found}, {"restarted_from_step", restart_step_}};
+      std::string line;
+      if (cl.periodic) {
+        const WindowStatistics cd = window_statistics(h.t, h.cd, cl);
+        const auto step_at = [&](double time) {  // the step count at a time between two rows
+          const auto k = static_cast<std::size_t>(std::upper_bound(h.t.begin(), h.t.end(), time) - h.t.begin());
+          if (k == 0 || k >= h.t.size()) return h.step[std::min(k, h.t.size() - 1)];
+          const double w = (time - h.t[k - 1]) / (h.t[k] - h.t[k - 1]);
+          return (1 - w) * h.step[k - 1] + w * h.step[k];
+        };
+        const double steps_per_period = (step_at(cl.t_end) - step_at(cl.t_begin)) / cl.periods;
+        const double st = cl.frequency * l / u;
+        j.update({{"strouhal", st}, {"frequency", cl.frequency}, {"period", cl.period}, {"periods", cl.periods},
+                  {"t_begin", cl.t_begin}, {"t_end", cl.t_end}, {"cl_mean", cl.mean}, {"cl_amplitude", cl.amplitude},
+                  {"cl_rms", cl.rms}, {"cd_mean", cd.mean}, {"cd_amplitude", cd.amplitude}, {"cd_rms", cd.rms},
+                  {"cd_min", cd.min}, {"cd_max", cd.max}, {"period_spread", cl.period_spread},
+                  {"amplitude_spread", cl.amplitude_spread}, {"steps_per_period", steps_per_period},
+                  {"solver_seconds_per_period", steps_per_period * seconds_per_step}});
+        line = fmt::format("eisph: shedding '{}': St = {:.4f}, Cd = {:.4f} +- {:.4f}, Cl amplitude {:.4f} (rms {:.4f}), "
+                           "over {} periods from t = {:.4g} to {:.4g} s, {:.1f} steps and {:.3g} s a period",
+                           body, st, cd.mean, cd.amplitude, cl.amplitude, cl.rms, cl.periods, cl.t_begin, cl.t_end,
+                           steps_per_period, steps_per_period * seconds_per_step);
+      } else {
+        line = fmt::format("eisph: shedding '{}': none found in the lift history ({} rows of forces.csv): {}", body,
+                           h.t.size(), cl.message);
+      }
+      shedding_[body] = j;
+      progress.message(line);
+    }
   }
 
   bool is_body(const std::string& group) const {
@@ -706,6 +761,7 @@ class CaseRun {
       summary["max_density_deviation"] = solver_.max_density_deviation();
     }
     summary["force_coefficients_scale"] = "F / (0.5 rho U_ref^2 L_ref), per unit depth";
+    if (!shedding_.empty()) summary["shedding"] = shedding_;
     if (mass_log_)
       summary["mass_balance"] = {{"inflow", record_.mass.inflow},
                                  {"outflow", record_.mass.outflow},
@@ -730,6 +786,11 @@ class CaseRun {
   std::size_t next_profile_time_ = 0;
   RunRecord record_;
   long last_snapshot_step_ = -1;
+  struct ForceHistory {
+    std::vector<double> t, step, cd, cl;
+  };
+  std::map<std::string, ForceHistory> histories_;  // of each body, a row per forces.csv row
+  json shedding_ = json::object();                 // analyse_shedding's result, per body
 };
 
 }  // namespace

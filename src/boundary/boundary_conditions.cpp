@@ -200,29 +200,62 @@ BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVeloci
       momentum_of[a] = static_cast<int>(momentum_particle_.size());
       momentum_particle_.push_back(static_cast<int>(a));
     }
-  velocity_offset_u_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-  velocity_offset_v_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-  for (std::size_t k = 0; k < prescribed_.size(); ++k) {
-    velocity_offset_u_[prescribed_[k]] = prescribed_u_[k];
-    velocity_offset_v_[prescribed_[k]] = prescribed_v_[k];
-  }
+  prescribed_of_.assign(n, -1);
+  for (std::size_t k = 0; k < prescribed_.size(); ++k) prescribed_of_[static_cast<std::size_t>(prescribed_[k])] = static_cast<int>(k);
+  set_velocity_offsets();
   Triplets e;
   for (std::size_t a = 0; a < n; ++a)
     if (momentum_of[a] >= 0) e.emplace_back(static_cast<int>(a), momentum_of[a], 1.0);
   for (Eigen::Index k = 0; k < dummy_velocity_.outerSize(); ++k) {
     const int d = dummy_[static_cast<std::size_t>(k)];
-    double gu = 0, gv = 0;
     for (SparseMatrix::InnerIterator it(dummy_velocity_, k); it; ++it) {
       const auto j = static_cast<std::size_t>(it.col());
       if (momentum_of[j] >= 0) e.emplace_back(d, momentum_of[j], it.value());
-      gu += it.value() * velocity_offset_u_[it.col()];
-      gv += it.value() * velocity_offset_v_[it.col()];
     }
-    velocity_offset_u_[d] = gu;
-    velocity_offset_v_[d] = gv;
   }
   velocity_prolongation_.resize(rows, static_cast<Eigen::Index>(momentum_particle_.size()));
   velocity_prolongation_.setFromTriplets(e.begin(), e.end());
+}
+
+// g = the prescribed velocities on walls and inlets, R g on the dummies, 0
+// on the momentum particles (R refers to non-dummy particles only, so the
+// momentum particles' columns of R meet zeros).
+void BoundaryConditions::set_velocity_offsets() {
+  const auto n = static_cast<Eigen::Index>(prescribed_of_.size());
+  velocity_offset_u_ = Eigen::VectorXd::Zero(n);
+  velocity_offset_v_ = Eigen::VectorXd::Zero(n);
+  for (std::size_t k = 0; k < prescribed_.size(); ++k) {
+    velocity_offset_u_[prescribed_[k]] = prescribed_u_[k];
+    velocity_offset_v_[prescribed_[k]] = prescribed_v_[k];
+  }
+  const Eigen::VectorXd du = dummy_velocity_ * velocity_offset_u_, dv = dummy_velocity_ * velocity_offset_v_;
+  for (std::size_t k = 0; k < dummy_.size(); ++k) {
+    velocity_offset_u_[dummy_[k]] = du[static_cast<Eigen::Index>(k)];
+    velocity_offset_v_[dummy_[k]] = dv[static_cast<Eigen::Index>(k)];
+  }
+}
+
+void BoundaryConditions::set_prescribed_velocity(const std::vector<int>& particles, const std::vector<double>& u,
+                                                 const std::vector<double>& v) {
+  if (u.size() != particles.size() || v.size() != particles.size())
+    throw std::invalid_argument("set_prescribed_velocity: one u and one v per particle");
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const int a = particles[i];
+    if (a < 0 || static_cast<std::size_t>(a) >= prescribed_of_.size() || prescribed_of_[static_cast<std::size_t>(a)] < 0)
+      throw std::invalid_argument("set_prescribed_velocity: particle " + std::to_string(a) +
+                                  " is not a wall or inlet particle");
+    const auto k = static_cast<std::size_t>(prescribed_of_[static_cast<std::size_t>(a)]);
+    prescribed_u_[k] = u[i];
+    prescribed_v_[k] = v[i];
+  }
+  set_velocity_offsets();
+}
+
+std::pair<double, double> BoundaryConditions::prescribed_velocity(int a) const {
+  if (a < 0 || static_cast<std::size_t>(a) >= prescribed_of_.size() || prescribed_of_[static_cast<std::size_t>(a)] < 0)
+    throw std::invalid_argument("prescribed_velocity: particle " + std::to_string(a) + " is not a wall or inlet particle");
+  const auto k = static_cast<std::size_t>(prescribed_of_[static_cast<std::size_t>(a)]);
+  return {prescribed_u_[k], prescribed_v_[k]};
 }
 
 template <bool homogeneous>

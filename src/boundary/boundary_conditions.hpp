@@ -26,6 +26,7 @@
 // what the outlet dummies take from them).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -82,6 +83,15 @@ class BoundaryConditions {
   const Eigen::VectorXd& velocity_offset_u() const { return velocity_offset_u_; }
   const Eigen::VectorXd& velocity_offset_v() const { return velocity_offset_v_; }
 
+  // Changes the velocity that wall or inlet particles hold (a spinning body,
+  // solver/eisph_solver.cpp): particles[k] gets (u[k], v[k]); g_u, g_v
+  // follow (the dummies' share of it through their rule). Throws
+  // std::invalid_argument for a particle that holds no prescribed velocity.
+  void set_prescribed_velocity(const std::vector<int>& particles, const std::vector<double>& u,
+                               const std::vector<double>& v);
+  // The velocity wall or inlet particle a holds now (std::invalid_argument if it holds none).
+  std::pair<double, double> prescribed_velocity(int a) const;
+
   // Walls and inlets get their prescribed velocity, then dummies their rule's value.
   void apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
   // The same rules for a velocity correction: prescribed velocities 0.
@@ -95,12 +105,14 @@ class BoundaryConditions {
   std::size_t mirror_points_in_voids() const { return mirror_voids_; }
 
  private:
+  void set_velocity_offsets();
   template <bool homogeneous>
   void apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
 
   DummyVelocityRule rule_;
   std::vector<int> prescribed_;            // wall and inlet particles
   std::vector<double> prescribed_u_, prescribed_v_;
+  std::vector<int> prescribed_of_;         // index into prescribed_ of each particle (-1: none)
   std::vector<int> dummy_;                 // dummy particle indices
   SparseMatrix dummy_velocity_;            // (dummies x particles): u_dummies = R u
   std::vector<int> unknown_particle_, unknown_of_;

@@ -259,6 +259,8 @@ struct CaseConfig {
   // [output]
   struct Output {
     int log_every = 200;              // steps between log lines, >= 1
+    int forces_every = 0;             // steps between rows of forces.csv and mass_balance.csv,
+                                      // >= 1; 0 (not in the file): log_every
     double snapshot_interval = 5.0;   // simulated seconds between VTK snapshots, > 0
     int profile_points = 201;         // samples on each centreline profile, >= 101
     double blowup_factor = 20.0;      // stop when max|u| > this * U_ref, > 1

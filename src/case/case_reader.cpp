@@ -306,6 +306,8 @@ std::vector<KeyDescriptor> make_case_keys() {
         config.geometry.bodies.at(element).u = velocity[0];
         config.geometry.bodies.at(element).v = velocity[1];
       })),
+      // omega(t) of a spinning body (rad/s, counter-clockwise), checked in check_body_spin.
+      in_array(expression_key("geometry.body.angular_velocity", "t", body_field(&CircleBody::angular_velocity))),
 
       text_key("mesh.file", [](C& config, std::size_t) -> std::string& { return config.mesh.file; }),
       integer_key("mesh.dummy_layers", Interval::closed(3, 10),
@@ -402,6 +404,7 @@ std::vector<KeyDescriptor> make_case_keys() {
                   member(&C::solver, &C::Solver::max_iterations)),
 
       integer_key("output.log_every", Interval::at_least(1), member(&C::output, &C::Output::log_every)),
+      integer_key("output.forces_every", Interval::at_least(1), member(&C::output, &C::Output::forces_every)),
       real_key("output.snapshot_interval", Interval::above(0),
                member(&C::output, &C::Output::snapshot_interval)),
       integer_key("output.profile_points", Interval::closed(101, 100000),
@@ -939,6 +942,44 @@ void check_profile_times(const CaseConfig& config, const KeyOrigins& origins) {
   }
 }
 
+// geometry.body[k].angular_velocity, omega(t): sampled at 1001 times over
+// [0, time.end] (every step's time falls between two of them; a function
+// that is finite there but not between samples is the case writer's), it
+// must be finite, its surface speed |omega| R at most output.blowup_factor
+// x U_ref (a faster spin would stop the run as a blow-up), constant in a
+// steady run (which does not follow time), and only eisph spins a body.
+void check_body_spin(CaseConfig& config, const KeyOrigins& origins) {
+  auto& bodies = config.geometry.bodies;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    CircleBody& body = bodies[i];
+    if (!body.spins()) continue;
+    const std::string key = fmt::format("geometry.body[{}].angular_velocity", i + 1);
+    if (config.solver.method != SolverMethod::eisph)
+      origins.fail(key, fmt::format("a spinning body is implemented for solver.method = \"eisph\" only, not \"{}\"",
+                                    to_string(config.solver.method)));
+    constexpr int samples = 1000;
+    const double first = body.angular_velocity(0.0);
+    bool constant = true;
+    double peak = 0;
+    for (int k = 0; k <= samples; ++k) {
+      const double t = config.time.end * k / samples;
+      const double omega = body.angular_velocity(t);
+      if (!std::isfinite(omega))
+        origins.fail(key, fmt::format("is {} at t = {:.6g} s: must be finite over [0, time.end = {:.6g}]", omega, t,
+                                      config.time.end));
+      constant = constant && omega == first;
+      peak = std::max(peak, std::abs(omega));
+    }
+    const double limit = config.output.blowup_factor * config.reference.velocity;
+    if (peak * body.radius > limit)
+      origins.fail(key, fmt::format("reaches |omega| = {:.6g} rad/s: a surface speed of {:.6g} m/s, above "
+                                    "output.blowup_factor x U_ref = {:.6g} m/s", peak, peak * body.radius, limit));
+    if (config.time.mode == TimeMode::steady && !constant)
+      origins.fail(key, "depends on t, and time.mode = \"steady\" does not follow time (a constant spin is allowed)");
+    if (peak == 0) body.angular_velocity = nullptr;  // "0": no spin
+  }
+}
+
 // The settings that depend on solver.method: the default C_t, the speed of
 // sound of wcsph, and the domains the Lagrangian methods can run.
 void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
@@ -1043,7 +1084,9 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
   }
   check_profile_lines(config, origins);
   check_profile_times(config, origins);
+  check_body_spin(config, origins);
   resolve_method_settings(config, origins);
+  if (config.output.forces_every == 0) config.output.forces_every = config.output.log_every;
   return config;
 }
 

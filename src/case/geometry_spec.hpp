@@ -64,12 +64,20 @@ struct ChannelEnd {
   double pressure = 0;              // outlet: the fixed pressure (Pa)
 };
 
-// A circular no-slip body inside the channel, translating with (u, v).
+// A circular no-slip body inside the channel, translating with (u, v) and
+// optionally spinning about its centre: its surface then moves with
+// (u, v) + omega(t) e_z x (x - x_c), omega counter-clockwise positive (rad/s).
+// The body itself stays where it is (the particles never move); only the
+// velocity its wall particles hold changes in time (solver/eisph_solver.cpp).
+// A brief spin is the start-up perturbation that breaks the symmetry of a
+// wake (cases/cylinder/shedding_re100.toml).
 struct CircleBody {
   std::string name;     // names the particle group: forces.csv, surface pressure
   double x = 0, y = 0;  // centre
   double radius = 0;
   double u = 0, v = 0;
+  ScalarFunction angular_velocity;  // omega(t) (rad/s); empty: no spin
+  bool spins() const { return static_cast<bool>(angular_velocity); }
 };
 
 struct ChannelGeometry {

@@ -64,6 +64,24 @@ EisphSolver::EisphSolver(const CaseConfig& config)
     const ParticleKind k = particles_.kind[static_cast<std::size_t>(a)];
     if (k == ParticleKind::fluid || k == ParticleKind::outlet) momentum_mask_[a] = 1.0;
   }
+  for (const CircleBody& body : config.geometry.bodies) {
+    if (!body.spins()) continue;
+    const auto& names = particles_.group_names;
+    const auto group = static_cast<int>(std::find(names.begin(), names.end(), body.name) - names.begin());
+    BodySpin spin;
+    spin.u = body.u;
+    spin.v = body.v;
+    spin.omega = body.angular_velocity;
+    for (std::size_t a = 0; a < particles_.size(); ++a)
+      if (particles_.kind[a] == ParticleKind::boundary && particles_.group[a] == group) {
+        spin.wall.push_back(static_cast<int>(a));
+        spin.rx.push_back(particles_.separation_x(particles_.x[a], body.x));
+        spin.ry.push_back(particles_.y[a] - body.y);
+      }
+    if (spin.wall.empty()) throw std::logic_error("EisphSolver: spinning body '" + body.name + "' has no wall particles");
+    spins_.push_back(std::move(spin));
+  }
+  set_body_spin(0.0);
   state_.u = Eigen::VectorXd::Zero(n);
   state_.v = Eigen::VectorXd::Zero(n);
   state_.p = boundary_.pressure_offset();        // outlets at their pressure, the rest 0
@@ -102,6 +120,20 @@ void EisphSolver::set_state(FlowState state) {
   if (anderson_) anderson_->restart();
   accepted_residual_ = std::numeric_limits<double>::infinity();
   dt_ = next_time_step();
+}
+
+// The wall particles of spinning bodies hold (u, v) + omega(time) e_z x r.
+void EisphSolver::set_body_spin(double time) {
+  for (BodySpin& spin : spins_) {
+    const double omega = spin.omega(time);
+    spin.u_wall.resize(spin.wall.size());
+    spin.v_wall.resize(spin.wall.size());
+    for (std::size_t k = 0; k < spin.wall.size(); ++k) {
+      spin.u_wall[k] = spin.u - omega * spin.ry[k];
+      spin.v_wall[k] = spin.v + omega * spin.rx[k];
+    }
+    boundary_.set_prescribed_velocity(spin.wall, spin.u_wall, spin.v_wall);
+  }
 }
 
 // The step the time-step rule asks for. The explicit predictor keeps eq. 22's
@@ -249,6 +281,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   if (state_.step > 0) dt_ = next_time_step();
   dt_planned_ = dt_;
   dt_ = landing_step(dt_, max_dt);  // on the next output time
+  if (!spins_.empty() && !steady_mode) set_body_spin(state_.time + dt_);  // the new level's wall velocity
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
 

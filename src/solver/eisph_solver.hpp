@@ -90,6 +90,7 @@ class EisphSolver final : public FlowSolver {
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
   void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
+  void set_body_spin(double time);
   Eigen::VectorXd pack_state() const;
   void unpack_state(const Eigen::VectorXd& x);
 
@@ -108,6 +109,16 @@ class EisphSolver final : public FlowSolver {
   std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"
   std::unique_ptr<AndersonAcceleration> anderson_;     // steady mode
   ConvectiveTimeStep cfl_step_;                        // time.step = "cfl"
+  // Spinning bodies (geometry.body[k].angular_velocity): their wall
+  // particles, offsets from the centre, translation and omega(t); at each
+  // step the wall particles hold the surface velocity at the new time level.
+  struct BodySpin {
+    std::vector<int> wall;
+    std::vector<double> rx, ry, u_wall, v_wall;
+    double u = 0, v = 0;
+    ScalarFunction omega;
+  };
+  std::vector<BodySpin> spins_;
 
   double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
