@@ -43,12 +43,22 @@ import common  # noqa: E402
 CASE_FILE = "cylinder/shedding_re100.toml"
 BODY = "cylinder"
 D, U = 0.1, 0.2
-# case -> (dx, cfl)
+# case -> (dx, cfl); END: time.end where it differs from the case file's 60 s (the finest
+# run stops at 40 s: at dx = 0.01 and 0.005 the window of settled periods starts near 16 s)
 CASES = {"shed_dx0p01_cfl2": (0.01, 2.0),
          "shed_dx0p01_cfl1": (0.01, 1.0),
          "shed_dx0p01_cfl0p5": (0.01, 0.5),
          "shed_dx0p005_cfl1": (0.005, 1.0),
-         "shed_dx0p0025_cfl1": (0.0025, 1.0)}
+         "shed_dx0p0025_cfl1": (0.0025, 1.0),
+         # checks: CFL 2 with backward Euler (is the CFL-2 oscillation BDF2's?), and the outlet
+         # 18.5 D instead of 8.5 D behind the cylinder (does the short channel's outlet matter?)
+         "shed_dx0p01_cfl2_euler": (0.01, 2.0),
+         "shed_dx0p01_cfl1_long": (0.01, 1.0)}
+EXTRA = {"shed_dx0p01_cfl2_euler": ["time.scheme=euler"],
+         "shed_dx0p01_cfl1_long": ["geometry.x_max=2.0"]}
+CONVERGENCE = [c for c in CASES if c not in EXTRA]
+END = {"shed_dx0p0025_cfl1": 40.0}
+CASE_END = 60.0
 QUIET = Path("/tmp/eisph_quiet")
 
 
@@ -66,7 +76,7 @@ def run_timed(args, case, dx, cfl):
     run_dir = Path(args.out) / case
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / "summary.json").unlink(missing_ok=True)
-    sets = [f"geometry.dx={dx}", f"time.cfl={cfl}"] + list(args.set)
+    sets = [f"geometry.dx={dx}", f"time.cfl={cfl}"] + ([f"time.end={END[case]}"] if case in END else []) + EXTRA.get(case, []) + list(args.set)
     cmd = ["nice", "-n", "5", "/usr/bin/time", "-f", "%U %S", "-o", str(run_dir / "time.txt"),
            str(args.eisph), "run", str(common.REPO_ROOT / "cases" / CASE_FILE), "--out", str(run_dir)]
     for kv in sets:
@@ -91,14 +101,44 @@ def run_timed(args, case, dx, cfl):
 
 def estimate_cpu(args, case, dx, cfl):
     """CPU seconds of `case` from the coarser run at the same CFL: CPU per particle-step x particles x steps."""
-    coarser = [(c, d) for c, (d, f) in CASES.items() if f == cfl and d > dx and (Path(args.out) / c / "cost.json").is_file()]
+    coarser = [(c, d) for c, (d, f) in CASES.items()
+               if c not in EXTRA and f == cfl and d > dx and (Path(args.out) / c / "cost.json").is_file()]
     if not coarser:
         return None
     c, d = min(coarser, key=lambda x: x[1])
     s = common.read_summary(Path(args.out) / c)
     cost = json.loads((Path(args.out) / c / "cost.json").read_text())
     ratio = d / dx
-    return cost["cpu_seconds"] * ratio ** 2 * ratio  # particles ~ 1/dx^2, steps ~ 1/dx at a fixed CFL
+    # particles ~ 1/dx^2, steps ~ 1/dx at a fixed CFL, and steps ~ the end time
+    return cost["cpu_seconds"] * ratio ** 3 * END.get(case, CASE_END) / s["simulated_time"]
+
+
+def spectral_strouhal(run_dir, t_from):
+    """St of the highest peak of the Cl spectrum over t >= t_from (a cross-check of the crossing analysis).
+
+    Cl resampled on 4096 uniform points, Hann window, zero-padded 16 times, the
+    peak refined by a parabola through the log magnitudes around it.
+    """
+    f = common.read_forces(run_dir, BODY)
+    t, cl = f["time"], f["Cl"]
+    if t[-1] - t_from < 5:
+        return None
+    tu = np.linspace(t_from, t[-1], 4096)
+    y = np.interp(tu, t, cl)
+    y -= y.mean()
+    n = 16 * len(tu)
+    mag = np.abs(np.fft.rfft(y * np.hanning(len(y)), n))
+    i = int(np.argmax(mag[1:])) + 1
+    a, b, c = np.log(mag[i - 1:i + 2])
+    peak = i + 0.5 * (a - c) / (a - 2 * b + c)
+    return peak / (n * (tu[1] - tu[0])) * D / U
+
+
+def high_frequency(run_dir, t_from):
+    """rms of the second difference of Cd over t >= t_from, /4: ~ the amplitude of a step-to-step oscillation."""
+    f = common.read_forces(run_dir, BODY)
+    cd = f["Cd"][f["time"] >= t_from]
+    return float(np.std(cd[2:] - 2 * cd[1:-1] + cd[:-2]) / 4)
 
 
 def row_of(case, run_dir):
@@ -114,12 +154,14 @@ def row_of(case, run_dir):
     # CPU per period: the stepping's CPU (total less the set-up, which is serial) per step, times steps per period.
     cpu_pp = (cpu - s["setup_seconds"]) / steps * spp if (cpu is not None and spp) else None
     g = lambda k: shed.get(k) if periodic else None
-    return {"case": case, "dx": dx, "cfl": cfl, "particles": p["total"], "fluid": p["fluid"], "steps": steps,
+    return {"case": case, "variant": " ".join(EXTRA.get(case, [])) or "-", "dx": dx, "cfl": cfl, "particles": p["total"], "fluid": p["fluid"], "steps": steps,
             "t_end": s["simulated_time"], "periodic": periodic, "St": g("strouhal"), "cd_mean": g("cd_mean"),
             "cd_amp": g("cd_amplitude"), "cl_amp": g("cl_amplitude"), "cl_rms": g("cl_rms"), "periods": g("periods"),
             "t_begin": g("t_begin"), "steps_pp": spp, "cpu": cpu, "cpu_pp": cpu_pp,
             "load": None if not cost else 0.5 * (cost["load_before"] + cost["load_after"]),
-            "message": shed.get("message", "no shedding entry in summary.json"), "status": s.get("status")}
+            "message": shed.get("message", "no shedding entry in summary.json"), "status": s.get("status"),
+            "St_spectrum": spectral_strouhal(run_dir, 0.3 * s["simulated_time"]),
+            "cd_step_noise": high_frequency(run_dir, 0.3 * s["simulated_time"])}
 
 
 def plot(run_dir, case, row, out):
@@ -172,15 +214,20 @@ def main():
     if not rows:
         return common.no_results("shedding")
     F = common.fmt
-    columns = ["case", "dx (m)", "CFL", "particles (fluid)", "St", "Cd mean", "Cd amplitude", "Cl amplitude",
-               "Cl rms", "periods (from t)", "steps / period", "CPU s / period", "CPU s total", "load", "t_end (s)"]
-    table = [[r["case"], F(r["dx"], "g"), F(r["cfl"], "g"), f"{r['particles']} ({r['fluid']})", F(r["St"], ".4f"),
-              F(r["cd_mean"], ".4f"), F(r["cd_amp"], ".4f"), F(r["cl_amp"], ".4f"), F(r["cl_rms"], ".4f"),
-              "-" if not r["periodic"] else f"{r['periods']} ({r['t_begin']:.1f} s)", F(r["steps_pp"], ".1f"),
+    columns = ["case", "variant", "dx (m)", "CFL", "particles (fluid)", "St", "St (spectrum)", "Cd mean", "Cd amplitude", "Cl amplitude",
+               "Cl rms", "periods (from t)", "Cd step noise", "steps / period", "CPU s / period", "CPU s total", "load", "t_end (s)"]
+    table = [[r["case"], r["variant"], F(r["dx"], "g"), F(r["cfl"], "g"), f"{r['particles']} ({r['fluid']})", F(r["St"], ".4f"),
+              F(r["St_spectrum"], ".4f"), F(r["cd_mean"], ".4f"), F(r["cd_amp"], ".4f"), F(r["cl_amp"], ".4f"), F(r["cl_rms"], ".4f"),
+              "-" if not r["periodic"] else f"{r['periods']} ({r['t_begin']:.1f} s)", F(r["cd_step_noise"], ".1e"),
+              F(r["steps_pp"], ".1f"),
               F(r["cpu_pp"], ".2f"), F(r["cpu"], ".0f"), F(r["load"], ".2f"), F(r["t_end"], "g")] for r in rows]
     notes = ["St = f D / U from the upward zero crossings of Cl - mean (interpolated between samples) over the "
              "settled window: the trailing whole periods whose length and amplitude agree with the last one's "
              "within 2 %; Cd mean over that window, amplitudes half peak-to-peak per period, averaged.",
+             "St (spectrum): the peak of the Cl spectrum over the last 70 % of the run (Hann window, zero-padded, "
+             "the peak interpolated), a cross-check. Cd step noise: rms of the second difference of Cd over the same "
+             "part, / 4, which measures an oscillation from one step to the next (a smooth shedding signal gives "
+             "~1e-4 or less).",
              "CPU s: user + sys of /usr/bin/time (nice -n 5, 2 cores shared with other work); per period: "
              "(CPU - set-up) / steps x steps per period. load: the 1-min load average at the start and end of the run, "
              "averaged.",
@@ -196,7 +243,7 @@ def main():
     notes += skipped
     written += common.report_table(Path(args.out) / "shedding", "Vortex shedding, cylinder in a channel, Re_D = 100",
                                    columns, table, notes)
-    finest = min((r for r in rows if r["cfl"] == 1.0), key=lambda r: r["dx"], default=rows[0])
+    finest = min((r for r in rows if r["cfl"] == 1.0 and r["variant"] == "-"), key=lambda r: r["dx"], default=rows[0])
     written.append(plot(Path(args.out) / finest["case"], finest["case"], finest, Path(args.out)))
     results = common.REPO_ROOT / "validation" / "results"
     for name in ("shedding.md", "shedding_history.png"):
