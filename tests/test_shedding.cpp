@@ -155,7 +155,8 @@ struct ShortRun {
   double max_wall_speed_after = 0;
 };
 
-// dx = 0.02 (about 2,800 particles), CFL 1: dt = 0.1 s, 25 steps to t = 2.5 s.
+// dx = 0.02 (2,022 particles), CFL 1: dt from 0.1 s down to ~0.05 s as the flow
+// speeds up round the cylinder, about 50 steps to t = 2.5 s.
 ShortRun short_run(const CaseConfig& c) {
   EisphSolver solver(c);
   const ParticleSet& p = solver.particles();
@@ -190,11 +191,12 @@ ShortRun short_run(const CaseConfig& c) {
 // - Without a spin the discretisation is mirror-symmetric about y = 2.5 D
 //   (the lattice, the cylinder's particles from theta = pi in equal steps),
 //   so Cl stays at round-off level.
-// - A counter-clockwise spin in a flow to +x gives a downward lift (the
-//   Kutta-Joukowski L = -rho U Gamma): Cl < 0, and of order Gamma/(U D)
-//   = pi omega R^2... at the peak; asked only > 0.05.
+// - A counter-clockwise spin in a flow to +x gives a downward lift
+//   (Kutta-Joukowski, L = -rho U Gamma): Cl < 0. Potential flow would give
+//   |Cl| = 2 Gamma/(U D) = 4 pi R^2 omega/(U D) = 1.6 omega; a viscous flow
+//   starting from rest much less, so only |Cl| > 0.05 is asked.
 // - Mirror symmetry: the opposite spin gives exactly the opposite lift and
-//   the same drag, to round-off amplified over 25 steps (1e-6 relative).
+//   the same drag, to round-off amplified over the ~50 steps (1e-6 relative).
 // - After the pulse Cl stays nonzero (the wake keeps the asymmetry).
 TEST_F(ShedCase, SpinPulseGivesAntisymmetricLift) {
   const std::string pulse = "\"t < 1 ? 4*sin(pi*t) : 0\"";

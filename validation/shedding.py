@@ -8,15 +8,18 @@ perturbation) with
     time.cfl = 2, 1, 0.5          at dx = 0.01       (convergence with dt)
     dx = 0.01, 0.005, 0.0025      at time.cfl = 1    (convergence with resolution)
 
-and tabulates, from each run's summary.json "shedding" entry (the periodic-signal
+and two checks at dx = 0.01: CFL 2 with backward Euler (time.scheme = "euler"), and
+the channel twice as long (geometry.x_max = 2, the outlet 18.5 D behind the cylinder
+instead of 8.5 D). It tabulates, from each run's summary.json "shedding" entry (the periodic-signal
 analysis of the settled part of the Cl history, src/analysis/periodic_signal.hpp):
 the Strouhal number St = f D / U, Cd mean and amplitude, Cl amplitude and rms, the
 periods analysed, steps and CPU seconds per shedding period, particle counts. Each
 run goes through /usr/bin/time (CPU = user + sys) under `nice -n 5`, waiting while
-/tmp/eisph_quiet exists; the load average (uptime) is recorded with the cost. The
-finest run's estimated CPU time (the last finer run's CPU per particle-step, times
-particles and steps) is checked against --budget first and the run skipped with a
-message when over it.
+/tmp/eisph_quiet exists; the load average (uptime) is recorded with the cost. A
+finer run's CPU time is first estimated from the next coarser run at the same CFL
+(x 8 per halving of dx: 4 times the particles, twice the steps; times the ratio of
+end times) and the run skipped with a message when that is over the budget
+(environment EISPH_SHEDDING_BUDGET, CPU seconds, default 2400).
 
 Writes <out>/shedding.{csv,md} and <out>/shedding_history.png (Cl(t) and Cd(t) of the
 finest run, the analysed window shaded), and copies them to validation/results/.
