@@ -78,7 +78,7 @@ TEST_F(CaseGeometryErrors, UnknownKeysInTheNewTablesAreNamedWithASuggestion) {
                "did you mean 'length'?");
   expect_error(std::string(box) + "[[geometry.body]]\ncenter = [1, 0.2]\nradiuss = 0.05\n", "radiuss",
                "unknown key 'geometry.body[1].radiuss' (known keys in [[geometry.body]]: name, center, radius, "
-               "velocity)",
+               "velocity, angular_velocity)",
                "did you mean 'radius'?");
   expect_error(std::string(duct) + "[[output.line]]\nname = \"a\"\nfrom = [0.5, 0]\nto = [0.5, 0.1]\npoint = 3\n",
                "point =", "unknown key 'output.line[1].point'", "did you mean 'points'?");
