@@ -41,23 +41,35 @@ import matplotlib.pyplot as plt  # noqa: E402
 import common  # noqa: E402
 import cavity  # noqa: E402
 
-CASE_FILE = "cavity/re1000_n60.toml"
 METHODS = {"eisph": (), "lisph": ("solver.method=lisph", "time.courant=1"),   # Fickian shifting, the default
            "lisph-xu": ("solver.method=lisph", "time.courant=1", "solver.fickian_shifting=0"),  # Xu et al.'s law
-           "wcsph": ("solver.method=wcsph", "time.courant=0.5"),   # wcsph_default_courant
+           "lisph-lu": ("solver.method=lisph", "time.courant=1", "solver.pressure_solver=direct"),  # the LU each step
+           "wcsph": ("solver.method=wcsph", "time.courant=0.5"),   # wcsph_default_courant; transport-velocity formulation
+           "wcsph-classic": ("solver.method=wcsph", "time.courant=0.5", "solver.wcsph_scheme=classic"),
            "eisph-rest": ("cavity.lid_corners=wall",)}               # the shipped case: corners at rest
+# Particles of the N x N cavity case (fluid, walls, 4 dummy layers), for the cost estimates.
+PARTICLES = {60: 4761, 110: 14161}
 DEFAULT_METHODS = ("eisph", "lisph", "wcsph")
 PAPER_P = {"eisph": 0.077, "lisph": 0.564}   # the paper's steady l2 of p at Re = 1000 (issue 4)
-PAPER_UV = {"eisph": cavity.PAPER_L2["re1000_n60"]}  # the paper's l2 of u, v against Ghia, EISPH N = 60
+
+
+def paper_uv(args):
+    """The paper's l2 of u, v against Ghia (EISPH), known at Re = 1000 only."""
+    return {"eisph": cavity.PAPER_L2[f"re{args.re}_n{args.n}"]} if f"re{args.re}_n{args.n}" in cavity.PAPER_L2 else {}
 STYLE = {"eisph": dict(color="k", ls="-", lw=1.4), "lisph": dict(color="tab:red", ls="--", lw=1.3),
+         "lisph-lu": dict(color="tab:pink", ls="--", lw=1.0), "wcsph-classic": dict(color="tab:cyan", ls=":", lw=1.2),
          "wcsph": dict(color="tab:blue", ls=":", lw=1.6), "eisph-rest": dict(color="tab:green", ls="-.", lw=1.2),
          "lisph-xu": dict(color="tab:orange", ls="--", lw=1.3)}
 
 
-def case_name(method, corners, t):
+def case_stem(args):
+    return f"re{args.re}_n{args.n}"
+
+
+def case_name(args, method):
     """The run directory's name (the lid-corner runs keep their first names)."""
-    tag = method.replace("-", "_")
-    return f"re1000_n60_{tag}_t{t:g}" if corners == "lid" else f"re1000_n60_{tag}_{corners}_t{t:g}"
+    tag, corners, t = method.replace("-", "_"), args.corners, args.time
+    return f"{case_stem(args)}_{tag}_t{t:g}" if corners == "lid" else f"{case_stem(args)}_{tag}_{corners}_t{t:g}"
 
 
 def obtain(args, method):
@@ -66,8 +78,9 @@ def obtain(args, method):
             "output.profile_times=[28]" if args.time > 28 else f"output.profile_times=[{args.time:g}]")
     if not method.startswith("eisph"):
         sets += ("time.steady_tolerance=0",)  # moving particles never meet 1e-5: run to T
-    name = case_name(method, args.corners, args.time)
-    run_dir, failed = common.obtain_run(args, name, common.REPO_ROOT / "cases" / CASE_FILE, sets + METHODS[method])
+    name = case_name(args, method)
+    case_file = common.REPO_ROOT / "cases" / "cavity" / f"{case_stem(args)}.toml"
+    run_dir, failed = common.obtain_run(args, name, case_file, sets + METHODS[method])
     run_dir = run_dir or common.Path(args.out) / name
     if not (run_dir / "summary.json").is_file():
         return None, None, failed
@@ -82,6 +95,62 @@ def obtain(args, method):
     return s, (cavity.read_run(run_dir) if reached else None), failed and s.get("status") not in ("diverged", "failed")
 
 
+def variant(args):
+    """File-name tag of the case: none for the Re = 1000, 60 x 60 cavity (the first tables' names)."""
+    return "" if (args.re, args.n) == (1000, 60) else f"_re{args.re}_n{args.n}"
+
+
+def cost_notes(args, runs):
+    """Estimated CPU cost of each method's run of the 110 x 110 cavity to t = 72 s from this run's cost
+    per step: cost per step x particle ratio (rebuild and solves about linear in the particles; lisph's
+    Krylov iterations grow ~ N more, not counted), steps x N ratio (dt ~ h, eq. 22)."""
+    if args.n != 60:
+        return []
+    notes = []
+    for m, r in runs.items():
+        s = r["summary"]
+        per_step, dt = s.get("seconds_per_step"), s.get("dt")
+        if not per_step or not dt:
+            continue
+        if m.startswith("eisph"):
+            notes.append(f"{m}: 110 x 110 measured in the README (cavity table: steady mode), not estimated here.")
+            continue
+        ratio = PARTICLES[110] / PARTICLES[60]
+        steps = 72.0 / (dt * 60 / 110)
+        cost = per_step * ratio * steps
+        notes.append(f"{m}: 110 x 110 to t = 72 s estimated at {steps:,.0f} steps x {1e3 * per_step * ratio:.1f} ms "
+                     f"= {cost / 3600:.1f} h on this machine (cost per step here x {ratio:.2f}, dt x 60/110).")
+    return notes
+
+
+def pressure_fields(args, runs, path, title):
+    """The runs' last pressure fields side by side, p - p(0.5, 0.5), one colour scale (the EISPH range)."""
+    snaps = {}
+    for m, r in runs.items():
+        run_dir = common.Path(args.out) / case_name(args, m)
+        try:
+            snap = common.read_last_snapshot(run_dir)
+        except (FileNotFoundError, ValueError):
+            continue
+        fluid = snap["kind"] == common.PARTICLE_KINDS["fluid"]
+        centre = np.argmin(np.where(fluid, np.hypot(snap["x"] - 0.5, snap["y"] - 0.5), np.inf))
+        snap["p_rel"] = snap["p"] - snap["p"][centre]
+        snaps[m] = snap
+    if not snaps:
+        return None
+    base = snaps.get("eisph", next(iter(snaps.values())))
+    inner = (base["kind"] != common.PARTICLE_KINDS["dummy"]) & (np.hypot(base["x"] - 0.5, base["y"] - 0.5) < 0.45)
+    lim = np.nanpercentile(np.abs(base["p_rel"][inner]), 99) if inner.any() else 1.0
+    levels = np.linspace(-lim, lim, 25)
+    fig, axes = plt.subplots(1, len(snaps), figsize=(4.6 * len(snaps), 4.2), squeeze=False)
+    for ax, (m, snap) in zip(axes[0], snaps.items()):
+        snap["p_clip"] = np.clip(snap["p_rel"], -lim, lim)
+        common.contour_field(ax, snap, "p_clip", 1.0 / args.n, levels=levels, label="p - p(0.5, 0.5) (clipped)")
+        ax.set_title(f"{m}, t = {snap['time']:.2f} s", fontsize=9)
+    fig.suptitle(title, fontsize=10)
+    return common.save_figure(fig, path)
+
+
 def bookkeeping(s):
     lost = s.get("particles_lost", {})
     return [common.fmt(lost.get("crossed_wall", 0) + lost.get("isolated", 0)), common.fmt(lost.get("pushed_off_wall", 0)), common.fmt(s.get("steps")),
@@ -93,6 +162,8 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     common.add_common_arguments(parser, DEFAULT_METHODS)
     parser.add_argument("--time", type=float, default=72.0, help="simulated time T of the comparison (s)")
+    parser.add_argument("--re", type=int, choices=(100, 1000), default=1000, help="Reynolds number (case file re<Re>_n<N>)")
+    parser.add_argument("--n", type=int, choices=(60, 110), default=60, help="particles per side (case file re<Re>_n<N>)")
     parser.add_argument("--corners", choices=("half", "lid", "wall"), default="wall",
                         help="cavity.lid_corners of the runs (default: wall, the shipped case's resting corners)")
     parser.add_argument("--profiles-at", type=float, default=None, metavar="T1",
@@ -127,36 +198,39 @@ def main(argv=None):
             rows.append([m, str(s.get("status", "?")), common.fmt(s.get("simulated_time"), ".2f"),
                          common.fmt(e.get("u"), ".4f"), common.fmt(e.get("v"), ".4f"), common.fmt(e.get("p"), ".4f"),
                          common.fmt(PAPER_P.get(m))] + bookkeeping(s))
-        title = f"Cavity Re = 1000, 60 x 60, {corners}: the Lagrangian methods against EISPH at t = {args.time:g} s"
+        title = f"Cavity Re = {args.re}, {args.n} x {args.n}, {corners}: the Lagrangian methods against EISPH at t = {args.time:g} s"
         notes = ["l2 against the EISPH profiles at the same time (not a steady state).",
                  "paper p: the paper's steady l2 of p (its EISPH and LISPH), for reference only: not comparable with "
                  "a transient difference."]
         stem = f"methods_errors_t{tag}" if args.corners == "lid" else f"methods_errors_{args.corners}_t{tag}"
+        stem = stem.replace("methods_errors", f"methods_errors{variant(args)}")
     else:
-        ref = cavity.load_references()[1000]
+        ref = cavity.load_references()[args.re]
         columns = ["method", "lid corners", "status", "t (s)", "l2 u Ghia", "l2 v Ghia", "paper u, v", "l2 u FV", "l2 v FV",
                    "l2 p FV", "paper p", "lost", "pushed off wall", "steps", "ms/step", "wall s"]
         rows = []
         for m, r in runs.items():
             s, p = r["summary"], r["profiles"]
             e = cavity.errors(p, ref) if p else {}
-            paper_uv = PAPER_UV.get(m.split("-")[0])
+            paper = paper_uv(args).get(m.split("-")[0])
             status = str(s.get("status", "?"))
             rows.append([m, "rest" if m == "eisph-rest" else args.corners, status,
                          common.fmt(s.get("simulated_time"), ".2f"), common.fmt(e.get("ghia_u"), ".4f"),
                          common.fmt(e.get("ghia_v"), ".4f"),
-                         f"{paper_uv[0]:.3f}, {paper_uv[1]:.3f}" if paper_uv else "-",
+                         f"{paper[0]:.3f}, {paper[1]:.3f}" if paper else "-",
                          common.fmt(e.get("fv_u"), ".4f"), common.fmt(e.get("fv_v"), ".4f"),
-                         common.fmt(e.get("fv_p"), ".4f"), common.fmt(PAPER_P.get(m.split("-")[0]))] + bookkeeping(s))
+                         common.fmt(e.get("fv_p"), ".4f"),
+                         common.fmt(PAPER_P.get(m.split("-")[0]) if args.re == 1000 else None)] + bookkeeping(s))
         shown = args.time if args.profiles_at is None else args.profiles_at
-        title = f"Cavity Re = 1000, 60 x 60, {corners}: the three methods at t = {shown:g} s against Ghia and the FV solution"
+        title = f"Cavity Re = {args.re}, {args.n} x {args.n}, {corners}: the three methods at t = {shown:g} s against Ghia and the FV solution"
         notes = ["l2 u, v Ghia: against Ghia, Ghia & Shin (1982); l2 u, v, p FV: against the 256 x 256 FV solution "
                  "(p: p(x, 0.5) - p(0.5, 0.5)).",
                  "paper: the paper's l2 (u, v against Ghia, EISPH N = 60; p against its fine reference, EISPH and "
                  "LISPH); its lid-corner treatment is not stated.",
                  "eisph stops at its steady state (tolerance 1e-5) if that comes before T; the Lagrangian runs go to T.",
                  "status 'diverged': the run blew up before T; no errors are given (see README for what was tried)."]
-        stem = f"methods_errors_{args.corners}_t{tag}"
+        stem = f"methods_errors{variant(args)}_{args.corners}_t{tag}"
+    notes = notes + cost_notes(args, runs)
     print(f"\n{title}\n\n{common.format_table(columns, rows)}\n\n" + "\n".join(notes))
     out = args.out
     written = list(common.write_table(out / stem, columns, rows, title=f"# {title}", notes=notes))
@@ -179,6 +253,10 @@ def main(argv=None):
     fig.suptitle(title, fontsize=10)
     figure = stem.replace("methods_errors", "methods")
     written.append(common.save_figure(fig, out / f"{figure}.png"))
+    fields = pressure_fields(args, runs, out / f"{figure.replace('methods', 'methods_p_fields', 1)}.png",
+                             f"Pressure fields, {title}")
+    if fields:
+        written.append(fields)
     print("\nwrote " + "\n      ".join(str(p) for p in written))
     return 1 if failed else 0
 

@@ -227,7 +227,8 @@ class CaseRun {
         "set-up {:.2f} s (pressure solver '{}' {:.2f} s)",
         particles.size(), particles.count(ParticleKind::fluid), particles.count(ParticleKind::boundary),
         particles.count(ParticleKind::inlet), particles.count(ParticleKind::outlet), particles.count(ParticleKind::dummy),
-        solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(), to_string(c.solver.pressure_solver),
+        solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(),
+        c.solver.method == SolverMethod::lisph ? to_string(c.solver.lisph_pressure_solver) : to_string(c.solver.pressure_solver),
         solver_.poisson_setup_seconds()));
     progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
                                  c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
@@ -646,7 +647,8 @@ class CaseRun {
           {"factorisation", times.factorisation / steps}}},
         {"particle_steps_per_second", static_cast<double>(particles.size()) * steps / std::max(1e-12, times.total())},
         {"pressure_solver",
-         {{"kind", to_string(config_.solver.pressure_solver)},
+         {{"kind", config_.solver.method == SolverMethod::lisph ? to_string(config_.solver.lisph_pressure_solver)
+                                                                 : to_string(config_.solver.pressure_solver)},
           {"unknowns", solver_.pressure_unknowns()},
           {"setup_seconds", solver_.poisson_setup_seconds()},
           {"iterations_mean", static_cast<double>(record_.poisson_iterations_total) / steps},

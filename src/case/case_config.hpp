@@ -35,6 +35,19 @@ enum class PressureSolver {
   cg,        // conjugate gradient with a diagonal preconditioner (the paper's)
 };
 
+// Preconditioner of lisph's BiCGSTAB pressure solve (linalg/krylov_pressure_solver.hpp).
+enum class Preconditioner {
+  ic,        // incomplete Cholesky of -A_s (default)
+  ilut,      // incomplete LU of the pinned A
+  diagonal,  // Jacobi
+};
+
+// wcsph's formulation (solver/wcsph_solver.hpp).
+enum class WcsphScheme {
+  tvf,      // transport-velocity formulation (Adami, Hu & Adams 2013), Adami et al. 2012 walls (default)
+  classic,  // Tait, continuity, delta-SPH, Monaghan viscosity (blows up on the 60 x 60 cavity)
+};
+
 // Which wall owns the two particles at the lid corners (0,L) and (L,L).
 enum class LidCorners {
   wall,  // corner particles are at rest with the side walls (default)
@@ -149,6 +162,8 @@ inline constexpr double transient_default_cfl = 1.0;
 inline constexpr double steady_default_cfl = 6.0;
 inline constexpr int steady_default_anderson_depth = 40;
 inline constexpr double transient_default_momentum_tolerance = 1e-5;
+// lisph's BiCGSTAB pressure solve, relative residual, when solver.tolerance is not in the file.
+inline constexpr double lisph_default_pressure_tolerance = 1e-8;
 inline constexpr double steady_default_momentum_tolerance = 1e-3;
 inline constexpr int steady_default_max_steps = 20000;
 inline constexpr double mesh_default_pressure_stabilisation = 0.5;
@@ -242,6 +257,12 @@ struct CaseConfig {
     double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
     int max_iterations = 5000;  // for iterative solvers, >= 1
+    // lisph's pressure solve (it rebuilds the matrix every step; solver.pressure_solver and
+    // solver.tolerance are eisph's): bicgstab (warm-started BiCGSTAB, linalg/krylov_pressure_solver.hpp)
+    // or direct (a sparse LU every step); the relative residual of bicgstab; its preconditioner
+    PressureSolver lisph_pressure_solver = PressureSolver::bicgstab;
+    double lisph_tolerance = lisph_default_pressure_tolerance;
+    Preconditioner preconditioner = Preconditioner::ic;
     // lisph: particle shifting of Xu, Stansby & Laurence (2009), coefficient C
     // in dr_a = C U_max dt sum_b (rbar_a/r_ab)^2 n_ab, >= 0 (0: off)
     double particle_shifting = 0.04;
@@ -250,6 +271,10 @@ struct CaseConfig {
     // above). Default 4 (PySPH's): the only law with which lisph runs the
     // Re = 1000, 60 x 60 cavity with resting lid corners (README).
     double fickian_shifting = 4;
+    // wcsph: which formulation
+    WcsphScheme wcsph_scheme = WcsphScheme::tvf;
+    // wcsph tvf: the background pressure of the transport velocity, in units of rho0 c^2, > 0
+    double background_pressure = 1.0;
     // wcsph: delta-SPH density diffusion (Molteni & Colagrossi 2009), delta >= 0 (0: off)
     double delta_sph = 0.1;
     // wcsph: Monaghan (1992) artificial viscosity alpha, >= 0 (0: off)

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include "boundary/boundary_conditions.hpp"
 #include "operators/operator_set.hpp"
+#include "linalg/krylov_pressure_solver.hpp"
 #include "linalg/poisson_solver.hpp"
 #include "solver/time_step.hpp"
 
@@ -19,7 +23,8 @@ using Clock = std::chrono::steady_clock;
 
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
     : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
-      rho_(config.fluid.rho) {
+      rho_(config.fluid.rho),
+      krylov_(config.solver) {
   dt_nominal_ = dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
   finish_setup();
@@ -64,12 +69,27 @@ StepResult LisphSolver::take_step(double max_dt) {
   times_.neighbours_operators += seconds_since(start);
   start = Clock::now();
   PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
-  PoissonSolver poisson(std::move(system.A), std::move(system.A_s), config_.solver, std::move(system.mean_weights));
+  const double fold_seconds = seconds_since(start);
+  if (std::getenv("EISPH_LISPH_TIMING")) std::fprintf(stderr, "fold %.2f ms, nnz %ld\n", 1e3 * fold_seconds, static_cast<long>(system.A.nonZeros()));
+  // bicgstab: a Krylov solve warm-started from the last step (rebuilt
+  // preconditioner); direct and cg: PoissonSolver, its set-up (an LU) every step.
+  CaseConfig::Solver settings = config_.solver;
+  settings.pressure_solver = config_.solver.lisph_pressure_solver;
+  settings.tolerance = config_.solver.lisph_tolerance;
+  const bool krylov = settings.pressure_solver == PressureSolver::bicgstab;
+  std::optional<PoissonSolver> poisson;
+  if (krylov) {
+    krylov_.set_matrix(std::move(system.A), system.A_s, std::move(system.mean_weights));
+    poisson_setup_seconds_ = krylov_.setup_seconds();
+    singular_ = krylov_.singular();
+  } else {
+    poisson.emplace(std::move(system.A), std::move(system.A_s), settings, std::move(system.mean_weights));
+    poisson_setup_seconds_ = poisson->setup_seconds();
+    singular_ = poisson->singular();
+  }
   times_.factorisation += seconds_since(start);
-  poisson_setup_seconds_ = poisson.setup_seconds();
   pair_count_ = op.pairs.size();
   unknowns_ = boundary.unknown_particles().size();
-  singular_ = poisson.singular();
   interpolated_mirrors_ = boundary.interpolated_mirror_points();
   loss_.near_wall = count_near_wall(ps, op.pairs, 0.1 * ps.dx);
 
@@ -93,7 +113,8 @@ StepResult LisphSolver::take_step(double max_dt) {
   times_.poisson_rhs += seconds_since(start);
   start = Clock::now();
   Eigen::VectorXd q = boundary.unknown_rows() * gather(state_.p, active);  // initial guess: p^n
-  result.poisson = poisson.solve(rhs, q);
+  result.poisson = krylov ? krylov_.solve(rhs, q) : poisson->solve(rhs, q);
+  if (std::getenv("EISPH_LISPH_TIMING")) std::fprintf(stderr, "setup %.2f ms, solve %.2f ms, %d iterations, incompatible %.2e\n", 1e3 * poisson_setup_seconds_, 1e3 * seconds_since(start), result.poisson.iterations, result.poisson.incompatible);
   times_.poisson_solve += seconds_since(start);
 
   // 4. Projection: u^{n+1} = u* - dt/rho G p^{n+1}, p on every particle = P q + p_fixed.

@@ -62,6 +62,7 @@
 // dt (u^{n+1} - u^n)/2 = O(dt^2), and the next step rebuilds anyway.
 #pragma once
 
+#include "linalg/krylov_pressure_solver.hpp"
 #include "solver/lagrangian_solver.hpp"
 
 namespace eisph {
@@ -79,6 +80,7 @@ class LisphSolver final : public LagrangianSolver {
   // projection (D at the step's x*).
   double max_divergence() const { return max_divergence_; }
   double rms_divergence() const { return rms_divergence_; }  // the same, root mean square over fluid particles
+  std::size_t preconditioner_builds() const { return krylov_.preconditioner_builds(); }
 
  protected:
   StepResult take_step(double max_dt) override;
@@ -88,6 +90,7 @@ class LisphSolver final : public LagrangianSolver {
   double poisson_setup_seconds_ = 0, max_divergence_ = 0, rms_divergence_ = 0;
   std::size_t unknowns_ = 0;
   bool singular_ = false;
+  KrylovPressureSolver krylov_;  // lisph_pressure_solver = bicgstab: kept from step to step (warm starts, preconditioner)
 };
 
 }  // namespace eisph

@@ -22,13 +22,30 @@ WcsphSolver::WcsphSolver(const CaseConfig& config, DomainTest in_domain)
     : LagrangianSolver(config, std::move(in_domain), "WcsphSolver"),
       rho0_(config.fluid.rho),
       delta_(config.solver.delta_sph),
-      alpha_(config.solver.artificial_viscosity) {
+      alpha_(config.solver.artificial_viscosity),
+      scheme_(config.solver.wcsph_scheme) {
   c_ = config.solver.sound_speed > 0 ? config.solver.sound_speed : 10 * u_ref_;  // 0: not read from a file
   tait_b_ = rho0_ * c_ * c_ / tait_gamma;
   dt_nominal_ = dt_ = wcsph_time_step(config.time.courant, kernel_.h(), c_, u_ref_, nu_);
   const auto n = static_cast<Eigen::Index>(particles_.size());
   mass_ = rho0_ * Eigen::Map<const Eigen::VectorXd>(particles_.volume.data(), n);
   rho_ = Eigen::VectorXd::Constant(n, rho0_);
+  if (scheme_ == WcsphScheme::tvf) {
+    p0_ = rho0_ * c_ * c_;
+    pb_ = config.solver.background_pressure * p0_;
+    // m_a = rho0 / sigma_a(t = 0): the initial distribution is at rho0 exactly.
+    const NeighbourPairs pairs = find_neighbour_pairs(particles_, config_.kernel.h_over_dx);
+    for (std::size_t a = 0; a < particles_.size(); ++a) {
+      if (particles_.kind[a] != ParticleKind::fluid) continue;
+      const double h_a = smoothing_length(particles_, a, config_.kernel.h_over_dx);
+      double sigma = kernel_.value(0.0) * std::pow(kernel_.h() / h_a, 2);
+      for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) sigma += pairs.w[k];
+      mass_[static_cast<Eigen::Index>(a)] = rho0_ / sigma;
+    }
+    ax_ = ay_ = bx_ = by_ = Eigen::VectorXd::Zero(n);
+    uh_ = state_.u;
+    vh_ = state_.v;
+  }
   finish_setup();
 }
 
@@ -37,6 +54,12 @@ double WcsphSolver::density_of(double p) const { return rho0_ * std::pow(1.0 + p
 
 void WcsphSolver::set_state(FlowState state) {
   LagrangianSolver::set_state(std::move(state));
+  if (scheme_ == WcsphScheme::tvf) {  // the rates and densities follow from the positions
+    uh_ = state_.u;
+    vh_ = state_.v;
+    have_rates_ = false;
+    return;
+  }
   for (Eigen::Index a = 0; a < rho_.size(); ++a) rho_[a] = density_of(state_.p[a]);
 }
 
@@ -50,6 +73,10 @@ double WcsphSolver::max_density_deviation() const {
 
 StepResult WcsphSolver::take_step(double max_dt) {
   dt_ = landing_step(dt_nominal_, max_dt);
+  return scheme_ == WcsphScheme::tvf ? take_step_tvf() : take_step_classic();
+}
+
+StepResult WcsphSolver::take_step_classic() {
   StepResult result;
   ActiveSet active = active_particles(particles_, inactive_);
   const ParticleSet& ps = active.particles;
@@ -152,6 +179,142 @@ StepResult WcsphSolver::take_step(double max_dt) {
   times_.projection += seconds_since(start);
 
   end_of_step();  // the wall guard; fluid particles that crossed a wall leave the equations
+  return result;
+}
+
+void WcsphSolver::evaluate_tvf() {
+  const ActiveSet active = active_particles(particles_, inactive_);
+  const ParticleSet& ps = active.particles;
+  const std::size_t n = ps.size();
+  const auto en = static_cast<Eigen::Index>(n);
+  Eigen::VectorXd u = gather(state_.u, active), v = gather(state_.v, active);
+  const Eigen::VectorXd uh = gather(uh_, active), vh = gather(vh_, active), m = gather(mass_, active);
+  auto start = Clock::now();
+  const NeighbourPairs pairs = find_neighbour_pairs(ps, config_.kernel.h_over_dx);
+  times_.neighbours_operators += seconds_since(start);
+  pair_count_ = pairs.size();
+  loss_.near_wall = count_near_wall(ps, pairs, 0.1 * ps.dx);
+
+  start = Clock::now();
+  const auto is_fluid = [&](std::size_t a) { return ps.kind[a] == ParticleKind::fluid; };
+  Eigen::VectorXd rho(en), p(en), V(en);
+  // Fluid: summation density rho_a = m_a sum_b W_ab (self included), V_a = m_a / rho_a, p = p0 (rho/rho0 - 1).
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!is_fluid(a)) continue;
+    const auto e = static_cast<Eigen::Index>(a);
+    const double h_a = smoothing_length(ps, a, config_.kernel.h_over_dx);
+    double sigma = kernel_.value(0.0) * std::pow(kernel_.h() / h_a, 2);
+    for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) sigma += pairs.w[k];
+    rho[e] = m[e] * sigma;
+    V[e] = 1.0 / sigma;
+    p[e] = p0_ * (rho[e] / rho0_ - 1.0);
+  }
+  // Walls (boundary particles and dummies alike, Adami et al. 2012): the
+  // Shepard mean of the fluid's pressure (no body force, walls without
+  // acceleration), the density of that pressure, the volume they were given;
+  // the velocity the fluid sees, u_g = 2 u_wall - (Shepard mean of the fluid's u).
+  for (std::size_t a = 0; a < n; ++a) {
+    if (is_fluid(a)) continue;
+    const auto e = static_cast<Eigen::Index>(a);
+    double sw = 0, sp = 0, su = 0, sv = 0;
+    for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+      const auto b = static_cast<std::size_t>(pairs.neighbour[k]);
+      if (!is_fluid(b)) continue;
+      const auto eb = static_cast<Eigen::Index>(b);
+      sw += pairs.w[k], sp += p[eb] * pairs.w[k], su += u[eb] * pairs.w[k], sv += v[eb] * pairs.w[k];
+    }
+    const std::size_t owner = ps.kind[a] == ParticleKind::dummy ? static_cast<std::size_t>(ps.link[a]) : a;
+    const double uw = ps.prescribed_u[owner], vw = ps.prescribed_v[owner];
+    p[e] = sw > 0 ? sp / sw : 0.0;
+    rho[e] = rho0_ * (1.0 + p[e] / p0_);
+    V[e] = ps.volume[a];
+    u[e] = sw > 0 ? 2.0 * uw - su / sw : uw;
+    v[e] = sw > 0 ? 2.0 * vw - sv / sw : vw;
+  }
+  // Fluid accelerations (Adami, Hu & Adams 2013, eq. 8), over fluid and wall neighbours.
+  Eigen::VectorXd ax = Eigen::VectorXd::Zero(en), ay = ax, bx = ax, by = ax;
+  const double eps = 0.01 * kernel_.h() * kernel_.h();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!is_fluid(a)) continue;
+    const auto e = static_cast<Eigen::Index>(a);
+    const double va2 = V[e] * V[e], eta_a = nu_ * rho[e];
+    const double axx = rho[e] * u[e] * (uh[e] - u[e]), axy = rho[e] * u[e] * (vh[e] - v[e]);
+    const double ayx = rho[e] * v[e] * (uh[e] - u[e]), ayy = rho[e] * v[e] * (vh[e] - v[e]);
+    double fx = 0, fy = 0, gx = 0, gy = 0;
+    for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+      const auto b = static_cast<std::size_t>(pairs.neighbour[k]);
+      const auto eb = static_cast<Eigen::Index>(b);
+      const double f = (va2 + V[eb] * V[eb]) / m[e];
+      const double pbar = (rho[eb] * p[e] + rho[e] * p[eb]) / (rho[e] + rho[eb]);
+      fx -= f * pbar * pairs.gx[k], fy -= f * pbar * pairs.gy[k];  // pressure gradient
+      gx -= f * pb_ * pairs.gx[k], gy -= f * pb_ * pairs.gy[k];    // background pressure
+      const double eta_b = nu_ * rho[eb], eta = 2.0 * eta_a * eta_b / (eta_a + eta_b);
+      const double xdotg = pairs.rx[k] * pairs.gx[k] + pairs.ry[k] * pairs.gy[k];
+      const double visc = f * eta * xdotg / (pairs.r[k] * pairs.r[k] + eps);
+      fx += visc * (u[e] - u[eb]), fy += visc * (v[e] - v[eb]);  // viscosity (walls: the ghost velocity)
+      if (!is_fluid(b)) continue;
+      // Artificial stress A = rho u (u_transport - u), between fluid particles.
+      const double bxx = rho[eb] * u[eb] * (uh[eb] - u[eb]), bxy = rho[eb] * u[eb] * (vh[eb] - v[eb]);
+      const double byx = rho[eb] * v[eb] * (uh[eb] - u[eb]), byy = rho[eb] * v[eb] * (vh[eb] - v[eb]);
+      fx += f * 0.5 * ((axx + bxx) * pairs.gx[k] + (axy + bxy) * pairs.gy[k]);
+      fy += f * 0.5 * ((ayx + byx) * pairs.gx[k] + (ayy + byy) * pairs.gy[k]);
+    }
+    ax[e] = fx + force_x_, ay[e] = fy + force_y_, bx[e] = gx, by[e] = gy;
+  }
+  for (std::size_t a = 0; a < n; ++a) {  // the walls' output velocity: boundary particles hold theirs
+    if (ps.kind[a] != ParticleKind::boundary) continue;
+    u[static_cast<Eigen::Index>(a)] = ps.prescribed_u[a];
+    v[static_cast<Eigen::Index>(a)] = ps.prescribed_v[a];
+  }
+  scatter(ax, active, ax_);
+  scatter(ay, active, ay_);
+  scatter(bx, active, bx_);
+  scatter(by, active, by_);
+  scatter(rho, active, rho_);
+  scatter(p, active, state_.p);
+  scatter(u, active, state_.u);  // fluid unchanged; walls and dummies as above
+  scatter(v, active, state_.v);
+  times_.predictor += seconds_since(start);
+}
+
+// Kick-drift-kick (velocity Verlet), one evaluation a step, as PySPH's
+// TransportVelocityStep: u^{n+1/2} = u^n + dt/2 a^n, u~ = u^{n+1/2} + dt/2 b^n,
+// x^{n+1} = x^n + dt u~; rates at x^{n+1}; u^{n+1} = u^{n+1/2} + dt/2 a^{n+1}.
+StepResult WcsphSolver::take_step_tvf() {
+  StepResult result;
+  if (!have_rates_) {
+    evaluate_tvf();
+    have_rates_ = true;
+  }
+  const Eigen::VectorXd u_old = state_.u, v_old = state_.v;
+  const auto fluid_active = [&](std::size_t a) { return particles_.kind[a] == ParticleKind::fluid && !inactive_[a]; };
+  const double half = 0.5 * dt_;
+  for (std::size_t a = 0; a < particles_.size(); ++a) {
+    if (!fluid_active(a)) continue;
+    const auto e = static_cast<Eigen::Index>(a);
+    state_.u[e] += half * ax_[e];
+    state_.v[e] += half * ay_[e];
+    uh_[e] = state_.u[e] + half * bx_[e];
+    vh_[e] = state_.v[e] + half * by_[e];
+    particles_.x[a] = wrap_periodic(particles_, particles_.x[a] + dt_ * uh_[e]);
+    particles_.y[a] += dt_ * vh_[e];
+  }
+  loss_.pushed_off_wall += wall_guard_.apply(particles_, inactive_, state_.u, state_.v);
+  take_out_lost_particles(particles_, in_domain_, inactive_, state_, loss_);
+  evaluate_tvf();
+  double change = 0, speed = 0;
+  for (std::size_t a = 0; a < particles_.size(); ++a) {
+    if (!fluid_active(a)) continue;
+    const auto e = static_cast<Eigen::Index>(a);
+    state_.u[e] += half * ax_[e];
+    state_.v[e] += half * ay_[e];
+    change = std::max(change, std::hypot(state_.u[e] - u_old[e], state_.v[e] - v_old[e]));
+    speed = std::max(speed, std::hypot(state_.u[e], state_.v[e]));
+  }
+  result.steady_residual = change * l_ref_ / (dt_ * u_ref_ * u_ref_);
+  result.max_speed = speed;
+  state_.time += dt_;
+  ++state_.step;
   return result;
 }
 

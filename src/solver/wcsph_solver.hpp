@@ -115,8 +115,19 @@ class WcsphSolver final : public LagrangianSolver {
   StepResult take_step(double max_dt) override;
 
  private:
+  StepResult take_step_classic();
+  StepResult take_step_tvf();
+  // tvf: the accelerations (ax_, ay_: physical; bx_, by_: the background
+  // pressure's) at the current positions, with the velocity in state_ and
+  // the transport velocity uh_, vh_; sets rho_, state_.p and the walls' values.
+  void evaluate_tvf();
+
   double rho0_, delta_, alpha_, c_ = 0, tait_b_ = 0;
-  Eigen::VectorXd mass_, rho_;  // m_a = rho0 V_a, rho_a (all particles)
+  WcsphScheme scheme_;
+  double p0_ = 0, pb_ = 0;  // tvf: p = p0 (rho/rho0 - 1), background pressure pb
+  Eigen::VectorXd mass_, rho_;  // m_a = rho0 V_a (tvf: rho0 / sum_b W_ab at t = 0), rho_a (all particles)
+  Eigen::VectorXd ax_, ay_, bx_, by_, uh_, vh_;  // tvf, all particles
+  bool have_rates_ = false;
 };
 
 }  // namespace eisph

@@ -1,0 +1,98 @@
+// The pressure Poisson solve of a matrix that changes every step (lisph:
+// the particles move, so A = S L P is rebuilt each step), by a preconditioned
+// Krylov method warm-started from the previous step, instead of a new sparse
+// LU each step (PoissonSolver's `direct`, which cost 129 of lisph's 149 ms per
+// step on the 60 x 60 cavity).
+//
+// A is not symmetric (a row next to a wall sees the dummies folded onto the
+// wall particles they copy, and no row sees the reverse coupling: on the
+// 60 x 60 cavity |A - A^T| / |A| = 0.05), so the Krylov method is BiCGSTAB
+// (Eigen), on A with one row pinned (closed domains, below), stopped when
+// |b - A q| <= tolerance |b|. Preconditioners (solver.lisph_preconditioner):
+//   ic        an incomplete Cholesky factor of -A_s (Eigen::IncompleteCholesky,
+//             AMD ordering), A_s = S L S^T the couplings among the unknowns
+//             without the dummies: symmetric (equal volumes) and, without the
+//             dummies' columns, positive definite (its wall rows are strictly
+//             diagonally dominant), so the factor exists; it is close to A
+//             except in the wall rows. The default (fastest measured).
+//   ilut      Eigen's IncompleteLUT of the pinned A (drop tolerance 1e-4, fill 2);
+//   diagonal  Jacobi.
+//
+// Closed domains (no outlet): A 1 = 0, and b has a part no pressure can
+// balance. The LU path removes it along z = 1 with the left null vector y of
+// A (b <- b - (y.b / y.1) 1), solves with row k pinned (q_k = 0), then shifts
+// q to zero mean. Computing y needs a solve with A^T, so here the same answer
+// comes from two solves with the pinned matrix M (row k of A replaced by e_k)
+// and one preconditioner: with ~ meaning "entry k set to 0",
+//   q_b = M^-1 b~,   q_1 = M^-1 1~,   q(lambda) = q_b - lambda q_1
+// satisfies every row of A q = b - lambda 1 but row k, which is linear in
+// lambda: a_k . q(lambda) = b_k - lambda gives
+//   lambda = (a_k . q_b - b_k) / (a_k . q_1 - 1)      (= y.b / y.1)
+// and q = q(lambda) minus its weighted mean: the LU path's q, to the
+// solves' tolerance. Both solves are warm-started: q_1 from the previous
+// step's q_1 (the matrix changes little in a step), q_b from the previous
+// pressure (q_prev - q_prev[k] + lambda_prev q_1, its value at the previous
+// step's answer); WarmStart carries them from step to step.
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "case/case_config.hpp"
+#include "linalg/poisson_solver.hpp"
+
+namespace eisph {
+
+class KrylovPressureSolver {
+ public:
+  using Matrix = Eigen::SparseMatrix<double>;
+
+  // settings: lisph_tolerance, max_iterations, preconditioner.
+  explicit KrylovPressureSolver(const CaseConfig::Solver& settings);
+  ~KrylovPressureSolver();
+  KrylovPressureSolver(KrylovPressureSolver&&) noexcept;
+  KrylovPressureSolver& operator=(KrylovPressureSolver&&) noexcept;
+
+  // This step's matrix. A: the pressure matrix; A_s: its couplings among the
+  // unknowns alone (the ic preconditioner); mean_weights: empty when A is
+  // nonsingular (an outlet), else the zero-mean weights (sum 1). The
+  // preconditioner is rebuilt when due (see the header's comment), or always
+  // with force_rebuild.
+  void set_matrix(Matrix A, const Matrix& A_s, Eigen::VectorXd mean_weights, bool force_rebuild = false);
+
+  // q: the previous pressure on the unknowns in (a wrong size: zero), the
+  // solution out. iterations in the stats: both solves' sum. Throws
+  // std::runtime_error when a solve does not reach the tolerance in
+  // max_iterations or gives non-finite values.
+  PoissonSolveStats solve(Eigen::VectorXd b, Eigen::VectorXd& q);
+
+  bool singular() const { return mean_weights_.size() > 0; }
+  double setup_seconds() const { return setup_seconds_; }  // the last set_matrix
+  std::size_t preconditioner_builds() const { return builds_; }
+
+  class Precond;
+
+ private:
+  void build_preconditioner(const Matrix& A_s);
+  bool solve_pinned(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations, double tolerance) const;
+
+  CaseConfig::Solver settings_;
+  Matrix A_, M_;  // A and A with row k pinned (closed domains; else M = A)
+  Eigen::VectorXd mean_weights_;
+  int pinned_ = -1;
+  std::vector<std::pair<Eigen::Index, double>> pinned_row_;  // row k of A: (column, value)
+  std::unique_ptr<Precond> pre_;
+  Eigen::VectorXd unit_;  // q_1 of the last solve (closed domains)
+  double lambda_ = 0;     // lambda of the last solve
+  int iterations_after_build_ = -1;   // the first solve's after the last build
+  double build_seconds_ = 0, excess_seconds_ = 0;  // the last build; the iterations beyond the first solve's since
+  double last_incompatible_ = 1.0;    // the last solve's incompatible fraction
+  std::size_t builds_ = 0;
+  double setup_seconds_ = 0;
+};
+
+}  // namespace eisph
