@@ -32,6 +32,7 @@ CaseConfig cavity_case(int n, double nu, SolverMethod method, double courant) {
   c.solver.method = method;
   c.time.courant = courant;
   c.solver.sound_speed = 10.0;  // 10 U_ref, as read_case makes it by default
+  c.solver.wcsph_scheme = WcsphScheme::classic;  // the tests below measure it; the TVF tests set tvf
   return c;
 }
 
@@ -46,6 +47,7 @@ CaseConfig couette_case(double d, double period, double dx, double U0, double nu
   c.solver.method = method;
   c.time.courant = courant;
   c.solver.sound_speed = 10 * U0;
+  c.solver.wcsph_scheme = WcsphScheme::classic;
   return c;
 }
 
@@ -56,9 +58,11 @@ Eigen::VectorXd sample(const FlowSolver& solver, const std::vector<SamplePoint>&
   return build_mls_interpolation(solver.particles(), solver.kernel(), pts, solver.inactive()) * field;
 }
 
-void couette_start_up(SolverMethod method, double courant, double bound) {
+void couette_start_up(SolverMethod method, double courant, double bound, WcsphScheme scheme = WcsphScheme::classic) {
   const double d = 0.1, U0 = 0.001, nu = 1e-3;
-  auto solver = make_flow_solver(couette_case(d, 0.1, d / 15, U0, nu, method, courant));
+  CaseConfig c = couette_case(d, 0.1, d / 15, U0, nu, method, courant);
+  c.solver.wcsph_scheme = scheme;
+  auto solver = make_flow_solver(c);
   std::vector<SamplePoint> pts;
   for (int k = 0; k < 31; ++k) pts.push_back({0.05, d * k / 30});
   for (const double t : {0.1, 0.5, 1.0, 3.0}) {
@@ -371,6 +375,47 @@ void check_shifting_fills_a_hole(Shifting law) {
 
 TEST(MovingParticles, XuShiftingMovesParticlesIntoAHole) { check_shifting_fills_a_hole({0.04, 0.0, 1.3}); }
 TEST(MovingParticles, FickianShiftingMovesParticlesIntoAHole) { check_shifting_fills_a_hole({0.0, 4.0, 1.3}); }
+
+}  // namespace
+}  // namespace eisph
+
+namespace eisph {
+namespace {
+
+// The transport-velocity formulation (solver.wcsph_scheme = "tvf", the
+// default; Adami, Hu & Adams 2013, walls of Adami et al. 2012), wcsph_solver.hpp.
+// Couette start-up: the bound of classic wcsph (2 %: the acoustic transient of
+// the impulsive start); measured in the printout.
+TEST(LagrangianCouette, TvfStartUpMatchesTheExactSeries) {
+  couette_start_up(SolverMethod::wcsph, wcsph_default_courant, 0.02, WcsphScheme::tvf);
+}
+
+// TVF on the 20 x 20 cavity at Re = 100 to t = 3 s (C_t = 0.5): no particle
+// lost, the density within a few per cent (c = 10 U: M^2 = 1 %, plus the
+// start-up wave), centreline velocities near EISPH's (C_t = 0.2) at the same
+// time. Measured in the printout; bounds below.
+TEST(LagrangianCavityLong, TvfRunsTheCavityLosesNoParticleAndFollowsEisph) {
+  CaseConfig c = cavity_case(20, 0.01, SolverMethod::wcsph, wcsph_default_courant);
+  c.solver.wcsph_scheme = WcsphScheme::tvf;
+  CavityRun run{make_flow_solver(c)};
+  const double t = 3.0;
+  double early_density = 0;
+  while (run.solver->state().time < t - 0.5 * run.solver->dt()) {
+    run.solver->step();
+    run.max_density = std::max(run.max_density, run.solver->max_density_deviation());
+    if (run.solver->state().time < 0.2) early_density = run.max_density;
+  }
+  CavityRun eisph = run_cavity(SolverMethod::eisph, 0.2, t);
+  const double diff = max_difference(centre_profiles(*run.solver), centre_profiles(*eisph.solver));
+  const ParticleLoss loss = run.solver->particle_loss();
+  std::printf("tvf cavity 20 x 20 Re = 100 to t = %.2f (%ld steps): lost %zu, pushed off a wall %zu, max |rho/rho0 - 1| "
+              "%.3f (t < 0.2 s: %.3f; at the end %.4f), centreline max |u - u_eisph| = %.3f U\n",
+              run.solver->state().time, run.solver->state().step, loss.crossed_wall + loss.isolated, loss.pushed_off_wall,
+              run.max_density, early_density, run.solver->max_density_deviation(), diff);
+  EXPECT_EQ(loss.crossed_wall + loss.isolated, 0u);
+  EXPECT_LT(run.solver->max_density_deviation(), 0.05);
+  EXPECT_LT(diff, 0.1);
+}
 
 }  // namespace
 }  // namespace eisph

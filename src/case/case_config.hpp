@@ -37,8 +37,8 @@ enum class PressureSolver {
 
 // Preconditioner of lisph's BiCGSTAB pressure solve (linalg/krylov_pressure_solver.hpp).
 enum class Preconditioner {
-  ic,        // incomplete Cholesky of -A_s (default)
-  ilut,      // incomplete LU of the pinned A
+  ic,        // incomplete Cholesky of -A_s
+  ilut,      // incomplete LU of the pinned A (default: the fastest measured)
   diagonal,  // Jacobi
 };
 
@@ -262,7 +262,7 @@ struct CaseConfig {
     // or direct (a sparse LU every step); the relative residual of bicgstab; its preconditioner
     PressureSolver lisph_pressure_solver = PressureSolver::bicgstab;
     double lisph_tolerance = lisph_default_pressure_tolerance;
-    Preconditioner preconditioner = Preconditioner::ic;
+    Preconditioner preconditioner = Preconditioner::ilut;
     // lisph: particle shifting of Xu, Stansby & Laurence (2009), coefficient C
     // in dr_a = C U_max dt sum_b (rbar_a/r_ab)^2 n_ab, >= 0 (0: off)
     double particle_shifting = 0.04;

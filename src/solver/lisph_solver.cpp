@@ -140,7 +140,9 @@ StepResult LisphSolver::take_step(double max_dt) {
   }
   // 5b. Particle shifting (moving_particles.hpp), with the pairs at x*.
   const Shifting law{config_.solver.particle_shifting, config_.solver.fickian_shifting, config_.kernel.h_over_dx};
-  shift_particles(ps, op.pairs, active, law, result.max_speed, dt_, u_new, v_new, particles_);
+  // The shift per step is that of the eq. 22 step at C_t = 1 whatever C_t (see the header).
+  const double shift_dt = dt_ / std::min(1.0, config_.time.courant);
+  shift_particles(ps, op.pairs, active, law, result.max_speed, shift_dt, u_new, v_new, particles_);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);

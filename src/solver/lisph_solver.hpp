@@ -18,12 +18,13 @@
 //                           to 0.39 U in the first step of the 20 x 20 cavity, against 0.065 U)
 //   4. projection           u^{n+1} = u* - dt/rho G p^{n+1}
 //   5. positions updated    x^{n+1}_a = x^n_a + dt (u^n_a + u^{n+1}_a)/2   (trapezoidal, C&R 1999 / Lee et al. 2008)
-//   5b. particle shifting   with the pairs at x* (moving_particles.hpp): by default
+//   5b. particle shifting   with the pairs at x* (moving_particles.hpp), dt_s = dt / C_t
+//                           (see "Small steps" below): by default
 //                           Fickian (Lind et al. 2012; solver.fickian_shifting = A = 4),
-//                             dr_a = -A h |u_a| dt sum_b V_b grad_a W_ab;
+//                             dr_a = -A h |u_a| dt_s sum_b V_b grad_a W_ab;
 //                           with A = 0, Xu, Stansby & Laurence (2009) (solver.particle_shifting
 //                           = C, default 0.04, 0: off),
-//                             dr_a = C U_max dt sum_b (rbar_a / r_ab)^2 x_ab / r_ab,
+//                             dr_a = C U_max dt_s sum_b (rbar_a / r_ab)^2 x_ab / r_ab,
 //                           rbar_a the mean distance to a's neighbours (all kinds:
 //                           walls and dummies push too); then u_a += dr_a . grad u_a
 //                           (the difference gradient at x*, Xu et al.'s Taylor correction)
@@ -53,6 +54,25 @@
 // 155,649 wall-guard pushes in 9,000 steps; l2 of p against the FV solution
 // 0.845 against EISPH's 0.107 (README). On the 20 x 20 cavity it also keeps
 // every particle (tests/test_lagrangian.cpp).
+// Small steps (issue 14; 60 x 60, Re = 1000, resting lid corners, Fickian
+// A = 4 with D = A h |u| dt as before): C_t = 1 ran to t = 72 s, but the
+// case file's C_t = 0.2 diverged at step 220 (t = 0.35 s, 37 U). Measured
+// on the way (snapshots every 0.05 s): everything happens at the upstream
+// lid corner (0, 1): max |u| 0.35, 0.67, 1.04, 1.37, 1.94, 2.37 U at t =
+// 0.05 ... 0.30 s, all within 0.05 of that corner, the smallest particle
+// distance falling to 0.40, 0.19, 0.08 dx by t = 0.15, 0.2, 0.25 s; the wall
+// guard pushed 227 particles in 219 steps (about one a step, none in the
+// last 30 steps before the blow-up), so it is not the cause. The approximate
+// projection u <- u* - G L^-1 D u* is not idempotent (L != D G): what it
+// leaves, D u^{n+1} != 0, is projected again at the next step, so its error
+// comes per step, not per unit time, and five times as many steps at C_t =
+// 0.2 bring five times as much disorder per second; while the Fickian shift
+// A h |u| dt (Skillen et al. 2013's coefficient) shrinks with dt. With
+// A = 20 = 4 / 0.2 (the C_t = 1 shift per step) C_t = 0.2 ran to t = 1.5 s,
+// none lost, 2 pushes a step. So the shift now uses dt / C_t in place of dt
+// (the eq. 22 step at C_t = 1, the same per step for every C_t; as in Lind
+// et al. 2012, whose diffusion coefficient is a fixed multiple of h^2 per
+// step, cited from memory), for both laws; C_t = 1 runs are unchanged.
 // The position update (steps 0 and 5) is the predictor-corrector of
 // Cummins & Rudman's algorithm as Lee et al. (2008) use it, cited from memory:
 // to be checked against the papers' text, which was not at hand.

@@ -191,8 +191,10 @@ void WcsphSolver::evaluate_tvf() {
   const Eigen::VectorXd uh = gather(uh_, active), vh = gather(vh_, active), m = gather(mass_, active);
   auto start = Clock::now();
   const NeighbourPairs pairs = find_neighbour_pairs(ps, config_.kernel.h_over_dx);
+  const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);
   pair_count_ = pairs.size();
+  interpolated_mirrors_ = boundary.interpolated_mirror_points();
   loss_.near_wall = count_near_wall(ps, pairs, 0.1 * ps.dx);
 
   start = Clock::now();
@@ -216,21 +218,25 @@ void WcsphSolver::evaluate_tvf() {
   for (std::size_t a = 0; a < n; ++a) {
     if (is_fluid(a)) continue;
     const auto e = static_cast<Eigen::Index>(a);
-    double sw = 0, sp = 0, su = 0, sv = 0;
+    double sw = 0, sp = 0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
       const auto b = static_cast<std::size_t>(pairs.neighbour[k]);
       if (!is_fluid(b)) continue;
-      const auto eb = static_cast<Eigen::Index>(b);
-      sw += pairs.w[k], sp += p[eb] * pairs.w[k], su += u[eb] * pairs.w[k], sv += v[eb] * pairs.w[k];
+      sw += pairs.w[k], sp += p[static_cast<Eigen::Index>(b)] * pairs.w[k];
     }
-    const std::size_t owner = ps.kind[a] == ParticleKind::dummy ? static_cast<std::size_t>(ps.link[a]) : a;
-    const double uw = ps.prescribed_u[owner], vw = ps.prescribed_v[owner];
     p[e] = sw > 0 ? sp / sw : 0.0;
     rho[e] = rho0_ * (1.0 + p[e] / p0_);
     V[e] = ps.volume[a];
-    u[e] = sw > 0 ? 2.0 * uw - su / sw : uw;
-    v[e] = sw > 0 ? 2.0 * vw - sv / sw : vw;
   }
+  // The walls' velocity: boundary particles (on the wall) hold the wall's,
+  // dummies take solver.dummy_velocity's rule (mirror: 2 u_wall - u(x_m), x_m
+  // the mirror point through the wall particle), as in eisph. Adami's own
+  // rule, 2 u_wall - (Shepard mean of the fluid's u) on every solid particle,
+  // puts the no-slip wall between the solid and the fluid particles: with
+  // eisph's particles on the wall line it was 15 % off the exact Couette
+  // start-up at t = 0.1 s and 3.6 % at t = 3 s (the mirror rule: printout of
+  // the test).
+  boundary.apply_velocity(u, v);
   // Fluid accelerations (Adami, Hu & Adams 2013, eq. 8), over fluid and wall neighbours.
   Eigen::VectorXd ax = Eigen::VectorXd::Zero(en), ay = ax, bx = ax, by = ax;
   const double eps = 0.01 * kernel_.h() * kernel_.h();
@@ -260,11 +266,6 @@ void WcsphSolver::evaluate_tvf() {
       fy += f * 0.5 * ((ayx + byx) * pairs.gx[k] + (ayy + byy) * pairs.gy[k]);
     }
     ax[e] = fx + force_x_, ay[e] = fy + force_y_, bx[e] = gx, by[e] = gy;
-  }
-  for (std::size_t a = 0; a < n; ++a) {  // the walls' output velocity: boundary particles hold theirs
-    if (ps.kind[a] != ParticleKind::boundary) continue;
-    u[static_cast<Eigen::Index>(a)] = ps.prescribed_u[a];
-    v[static_cast<Eigen::Index>(a)] = ps.prescribed_v[a];
   }
   scatter(ax, active, ax_);
   scatter(ay, active, ay_);
