@@ -65,6 +65,28 @@ TEST_F(CaseReaderMethod, ShiftingLawKeys) {
   EXPECT_NE(error_of_text("[solver]\nfickian_shifting = -1\n").find("solver.fickian_shifting"), std::string::npos);
 }
 
+// lisph's own pressure-solver keys (the shipped cases set eisph's
+// solver.pressure_solver = "direct", which lisph ignores) and wcsph's scheme.
+TEST_F(CaseReaderMethod, LisphPressureSolverAndWcsphSchemeKeys) {
+  const CaseConfig d = read_case(write_case("[solver]\nmethod = \"lisph\"\npressure_solver = \"direct\"\n"));
+  EXPECT_EQ(d.solver.lisph_pressure_solver, PressureSolver::bicgstab);
+  EXPECT_EQ(d.solver.preconditioner, Preconditioner::ilut);
+  EXPECT_DOUBLE_EQ(d.solver.lisph_tolerance, 1e-8);
+  EXPECT_EQ(d.solver.wcsph_scheme, WcsphScheme::tvf);
+  EXPECT_DOUBLE_EQ(d.solver.background_pressure, 1.0);
+  const CaseConfig f = read_case(write_case("[solver]\nlisph_pressure_solver = \"direct\"\npreconditioner = \"ic\"\n"
+                                            "lisph_tolerance = 1e-6\nwcsph_scheme = \"classic\"\n"));
+  EXPECT_EQ(f.solver.lisph_pressure_solver, PressureSolver::direct);
+  EXPECT_EQ(f.solver.preconditioner, Preconditioner::ic);
+  EXPECT_DOUBLE_EQ(f.solver.lisph_tolerance, 1e-6);
+  EXPECT_EQ(f.solver.wcsph_scheme, WcsphScheme::classic);
+  EXPECT_NE(error_of_text("[solver]\nlisph_pressure_solver = \"cg\"\n").find("solver.lisph_pressure_solver"), std::string::npos);
+  EXPECT_NE(error_of_text("[solver]\npreconditioner = \"amg\"\n").find("solver.preconditioner"), std::string::npos);
+  EXPECT_NE(error_of_text("[solver]\nlisph_tolerance = 0\n").find("solver.lisph_tolerance"), std::string::npos);
+  EXPECT_NE(error_of_text("[solver]\nwcsph_scheme = \"delta\"\n").find("solver.wcsph_scheme"), std::string::npos);
+  EXPECT_NE(error_of_text("[solver]\nbackground_pressure = 0\n").find("solver.background_pressure"), std::string::npos);
+}
+
 TEST_F(CaseReaderMethod, LagrangianMethodsRefuseInletsAndOutlets) {
   const fs::path duct = fs::path(EISPH_SOURCE_DIR) / "cases" / "duct" / "uniform.toml";
   const std::string message = error_of(duct, {"solver.method=lisph"});

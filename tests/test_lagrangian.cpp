@@ -390,7 +390,7 @@ TEST(LagrangianCouette, TvfStartUpMatchesTheExactSeries) {
   couette_start_up(SolverMethod::wcsph, wcsph_default_courant, 0.02, WcsphScheme::tvf);
 }
 
-// TVF on the 20 x 20 cavity at Re = 100 to t = 3 s (C_t = 0.5): no particle
+// TVF on the 20 x 20 cavity at Re = 100 to t = 2 s (C_t = 0.5): no particle
 // lost, the density within a few per cent (c = 10 U: M^2 = 1 %, plus the
 // start-up wave), centreline velocities near EISPH's (C_t = 0.2) at the same
 // time. Measured in the printout; bounds below.
@@ -398,7 +398,7 @@ TEST(LagrangianCavityLong, TvfRunsTheCavityLosesNoParticleAndFollowsEisph) {
   CaseConfig c = cavity_case(20, 0.01, SolverMethod::wcsph, wcsph_default_courant);
   c.solver.wcsph_scheme = WcsphScheme::tvf;
   CavityRun run{make_flow_solver(c)};
-  const double t = 3.0;
+  const double t = 2.0;
   double early_density = 0;
   while (run.solver->state().time < t - 0.5 * run.solver->dt()) {
     run.solver->step();

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""The three methods on the same case file (issue 4; the paper's Figs. 6-9).
+"""The three methods on the same case file (issues 4 and 14; the paper's Figs. 6-9).
 
-Runs cases/cavity/re1000_n60.toml (Re = 1000, 60 x 60) with solver.method =
-eisph, lisph and wcsph to the same simulated time T (--time, default 72 s,
+Runs cases/cavity/re<Re>_n<N>.toml (--re 1000 and --n 60 by default; --re 100,
+--n 110) with solver.method = eisph, lisph and wcsph (the transport-velocity
+formulation; "wcsph-classic" the previous scheme, "lisph-lu" lisph with the LU
+of every step) to the same simulated time T (--time, default 72 s,
 when EISPH is steady), with the lid corner particles as --corners says
 (cavity.lid_corners; default "wall", at rest as the case file has them;
 "half" moves them at U/2, "lid" with the lid). lisph uses its default
@@ -22,8 +24,10 @@ EISPH with the corners at rest whatever --corners says.
 A run that blew up (wcsph at Re = 1000 on 60 x 60, README) is listed with the time it
 reached and no errors. Also the particles lost, the wall guard's pushes,
 steps, wall time and the cost per step. Writes
-<out>/methods_errors_<corners>_t<T>.{csv,md} and <out>/methods_<corners>_t<T>.png (a dot in T
-written p: t0p3)
+<out>/methods_errors[_re<Re>_n<N>]_<corners>_t<T>.{csv,md}, <out>/methods[...]_<corners>_t<T>.png (the
+centrelines) and methods_p_fields[...]_<corners>_t<T>.png (the last pressure fields side by side, one colour
+scale), a dot in T written p: t0p3. The notes estimate each Lagrangian method's cost for the 110 x 110 cavity to
+t = 72 s from the measured cost per step.
 (against eisph: methods_errors_t<T>, methods_t<T> for the lid corners, as before).
 
 Run with Debian's interpreter:  /usr/bin/python3 validation/methods.py [--run] [--time T] [--corners C]
@@ -124,7 +128,8 @@ def cost_notes(args, runs):
 
 
 def pressure_fields(args, runs, path, title):
-    """The runs' last pressure fields side by side, p - p(0.5, 0.5), one colour scale (the EISPH range)."""
+    """The runs' last pressure fields side by side, p minus its mean within 0.1 of the centre, one colour
+    scale (99 % of EISPH's |p| within 0.45 of the centre), clipped."""
     snaps = {}
     for m, r in runs.items():
         run_dir = common.Path(args.out) / case_name(args, m)
@@ -133,8 +138,8 @@ def pressure_fields(args, runs, path, title):
         except (FileNotFoundError, ValueError):
             continue
         fluid = snap["kind"] == common.PARTICLE_KINDS["fluid"]
-        centre = np.argmin(np.where(fluid, np.hypot(snap["x"] - 0.5, snap["y"] - 0.5), np.inf))
-        snap["p_rel"] = snap["p"] - snap["p"][centre]
+        near = fluid & (np.hypot(snap["x"] - 0.5, snap["y"] - 0.5) < 0.1)  # a mean: wcsph's p is noisy particle to particle
+        snap["p_rel"] = snap["p"] - snap["p"][near].mean()
         snaps[m] = snap
     if not snaps:
         return None
@@ -144,8 +149,8 @@ def pressure_fields(args, runs, path, title):
     levels = np.linspace(-lim, lim, 25)
     fig, axes = plt.subplots(1, len(snaps), figsize=(4.6 * len(snaps), 4.2), squeeze=False)
     for ax, (m, snap) in zip(axes[0], snaps.items()):
-        snap["p_clip"] = np.clip(snap["p_rel"], -lim, lim)
-        common.contour_field(ax, snap, "p_clip", 1.0 / args.n, levels=levels, label="p - p(0.5, 0.5) (clipped)")
+        snap["p_clip"] = np.clip(snap["p_rel"], -0.999 * lim, 0.999 * lim)
+        common.contour_field(ax, snap, "p_clip", 1.0 / args.n, levels=levels, label="p - mean p near (0.5, 0.5), clipped")
         ax.set_title(f"{m}, t = {snap['time']:.2f} s", fontsize=9)
     fig.suptitle(title, fontsize=10)
     return common.save_figure(fig, path)

@@ -233,9 +233,9 @@ class CaseRun {
     progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
                                  c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
                                  : c.solver.method == SolverMethod::lisph ? "nonincremental (Cummins & Rudman)"
-                                                                          : "none (wcsph: Tait equation)",
+                                                                          : (c.solver.wcsph_scheme == WcsphScheme::tvf ? "none (wcsph: transport-velocity formulation, p = rho0 c^2 (rho/rho0 - 1))" : "none (wcsph: Tait equation)"),
                                  to_string(c.solver.dummy_velocity), to_string(c.solver.outlet_pressure),
-                                 c.solver.method == SolverMethod::wcsph ? "Tait equation, p = 0 at rho0"
+                                 c.solver.method == SolverMethod::wcsph ? "equation of state, p = 0 at rho0"
                                  : solver_.pressure_singular()          ? "zero mean (closed domain)"
                                                                         : "set by the outlet",
                                  out_.string()));
@@ -385,8 +385,10 @@ class CaseRun {
         return fmt::format("  method lisph (particles moving; neighbours, operators and pressure matrix rebuilt every "
                            "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant);
       case SolverMethod::wcsph:
-        return fmt::format("  method wcsph (particles moving, Tait equation, c = {:g} m/s); dt = C_t min(0.4 h/(c + U), "
-                           "0.125 h^2/nu), {}", c.solver.sound_speed, courant);
+        return fmt::format("  method wcsph ({}, particles moving, c = {:g} m/s); dt = C_t min(0.4 h/(c + U), "
+                           "0.125 h^2/nu), {}",
+                           c.solver.wcsph_scheme == WcsphScheme::tvf ? "transport-velocity formulation" : "classic: Tait equation",
+                           c.solver.sound_speed, courant);
     }
     return {};
   }

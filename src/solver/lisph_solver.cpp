@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 
@@ -69,8 +67,6 @@ StepResult LisphSolver::take_step(double max_dt) {
   times_.neighbours_operators += seconds_since(start);
   start = Clock::now();
   PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
-  const double fold_seconds = seconds_since(start);
-  if (std::getenv("EISPH_LISPH_TIMING")) std::fprintf(stderr, "fold %.2f ms, nnz %ld\n", 1e3 * fold_seconds, static_cast<long>(system.A.nonZeros()));
   // bicgstab: a Krylov solve warm-started from the last step (rebuilt
   // preconditioner); direct and cg: PoissonSolver, its set-up (an LU) every step.
   CaseConfig::Solver settings = config_.solver;
@@ -114,7 +110,6 @@ StepResult LisphSolver::take_step(double max_dt) {
   start = Clock::now();
   Eigen::VectorXd q = boundary.unknown_rows() * gather(state_.p, active);  // initial guess: p^n
   result.poisson = krylov ? krylov_.solve(rhs, q) : poisson->solve(rhs, q);
-  if (std::getenv("EISPH_LISPH_TIMING")) std::fprintf(stderr, "setup %.2f ms, solve %.2f ms, %d iterations, incompatible %.2e\n", 1e3 * poisson_setup_seconds_, 1e3 * seconds_since(start), result.poisson.iterations, result.poisson.incompatible);
   times_.poisson_solve += seconds_since(start);
 
   // 4. Projection: u^{n+1} = u* - dt/rho G p^{n+1}, p on every particle = P q + p_fixed.

@@ -49,6 +49,8 @@ WcsphSolver::WcsphSolver(const CaseConfig& config, DomainTest in_domain)
   finish_setup();
 }
 
+WcsphSolver::~WcsphSolver() = default;
+
 double WcsphSolver::pressure_of(double rho) const { return tait_b_ * (std::pow(rho / rho0_, tait_gamma) - 1.0); }
 double WcsphSolver::density_of(double p) const { return rho0_ * std::pow(1.0 + p / tait_b_, 1.0 / tait_gamma); }
 
@@ -191,7 +193,13 @@ void WcsphSolver::evaluate_tvf() {
   const Eigen::VectorXd uh = gather(uh_, active), vh = gather(vh_, active), m = gather(mass_, active);
   auto start = Clock::now();
   const NeighbourPairs pairs = find_neighbour_pairs(ps, config_.kernel.h_over_dx);
-  const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
+  if (!boundary_ || boundary_particles_ != n || ++boundary_age_ >= boundary_refresh) {
+    boundary_ = std::make_unique<BoundaryConditions>(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure,
+                                                     kernel_.h());
+    boundary_age_ = 0;
+    boundary_particles_ = n;
+  }
+  const BoundaryConditions& boundary = *boundary_;
   times_.neighbours_operators += seconds_since(start);
   pair_count_ = pairs.size();
   interpolated_mirrors_ = boundary.interpolated_mirror_points();

@@ -1,5 +1,33 @@
 // Weakly compressible SPH on moving particles, the method the paper (and Lee
-// et al. 2008) compare ISPH with. Fluid particles carry a density rho_a and a
+// et al. 2008) compare ISPH with. Two formulations (solver.wcsph_scheme):
+//
+// "tvf" (default): the transport-velocity formulation of Adami, Hu & Adams
+// (2013), with the wall pressure of Adami, Hu & Adams (2012), the scheme of
+// PySPH's TVF (read, not copied):
+//   density          rho_a = m_a sum_b W_ab (self included; fluid and wall neighbours),
+//                    m_a = rho0 / (that sum at t = 0), V_a = m_a / rho_a
+//   state            p = p0 (rho/rho0 - 1), p0 = rho0 c^2
+//   momentum         du_a/dt = 1/m_a sum_b (V_a^2 + V_b^2) [ -pbar_ab grad_a W_ab
+//                      + eta_ab x_ab.grad_a W_ab /(r^2 + 0.01 h^2) u_ab
+//                      + 1/2 (A_a + A_b) . grad_a W_ab ] + F,
+//                    pbar_ab = (rho_b p_a + rho_a p_b)/(rho_a + rho_b), eta = 2 eta_a eta_b/(eta_a + eta_b),
+//                    A = rho u (u~ - u) (fluid neighbours only)
+//   transport        du~/dt = du/dt - pb/m_a sum_b (V_a^2 + V_b^2) grad_a W_ab, pb =
+//                    solver.background_pressure x p0; particles move with u~
+//   walls            boundary particles and dummies: p = Shepard mean of the fluid's p
+//                    (Adami 2012, no body force), rho from p, their own volume; velocity:
+//                    boundary particles the wall's, dummies solver.dummy_velocity's rule
+//                    (mirror: second order, as eisph; rebuilt every 5 steps). Adami's
+//                    2 u_wall - (Shepard mean) on every solid particle put the no-slip
+//                    wall half a spacing into the fluid with eisph's particles on the wall
+//                    line: 15 % off the exact Couette start-up at t = 0.1 s (mirror: 0.5 %)
+//   integrator       kick-drift-kick, one evaluation a step (TransportVelocityStep)
+//   time step        as below, C_t = 0.5 (wcsph_default_courant)
+// The background pressure keeps the particles evenly spread, which is what
+// the classic scheme lacked (below). The pressure output is p = p0 (rho/rho0 - 1):
+// the acoustic start-up waves show in it.
+//
+// "classic": the scheme below, which blows up on the 60 x 60 cavity. Fluid particles carry a density rho_a and a
 // fixed mass m_a = rho0 V_a (V_a: the initial volume); their volume is
 // V_a = m_a / rho_a. Walls, dummies, inlets and outlets stay put.
 //
@@ -89,13 +117,18 @@
 // grad W(0) = 0 never separates).
 #pragma once
 
+#include <memory>
+
 #include "solver/lagrangian_solver.hpp"
 
 namespace eisph {
 
+class BoundaryConditions;
+
 class WcsphSolver final : public LagrangianSolver {
  public:
   WcsphSolver(const CaseConfig& config, DomainTest in_domain);
+  ~WcsphSolver() override;
 
 
   SolverMethod method() const override { return SolverMethod::wcsph; }
@@ -128,6 +161,12 @@ class WcsphSolver final : public LagrangianSolver {
   Eigen::VectorXd mass_, rho_;  // m_a = rho0 V_a (tvf: rho0 / sum_b W_ab at t = 0), rho_a (all particles)
   Eigen::VectorXd ax_, ay_, bx_, by_, uh_, vh_;  // tvf, all particles
   bool have_rates_ = false;
+  // tvf: the dummies' velocity rule, rebuilt every boundary_refresh steps
+  // (particles move < 0.03 dx a step at C_t = 0.5, c = 10 U) or when a particle is taken out.
+  static constexpr int boundary_refresh = 5;
+  std::unique_ptr<BoundaryConditions> boundary_;
+  int boundary_age_ = 0;
+  std::size_t boundary_particles_ = 0;
 };
 
 }  // namespace eisph
