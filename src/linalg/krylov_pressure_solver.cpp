@@ -103,14 +103,18 @@ void KrylovPressureSolver::set_matrix(Matrix A, const Matrix& A_s, Eigen::Vector
     unit_.resize(0);
     lambda_ = 0;
   }
-  // Rebuilt when the iterations beyond the first step's since the last build
-  // have cost as much as a build did.
-  if (!pre_ || resized || excess_seconds_ > build_seconds_ || force_rebuild) build_preconditioner(A_s);
+  // Rebuilt when the iterations beyond the first solve's since the last build
+  // add up to twice the first solve's (at least 20): about the cost of an
+  // ILUT build (measured: ~70 ms against ~1 ms an iteration, 33 iterations
+  // after a build, 60 x 60 cavity). Counted in iterations, not seconds, so a
+  // run is reproducible to the last bit.
+  if (!pre_ || resized || force_rebuild ||
+      (iterations_after_build_ >= 0 && excess_iterations_ > std::max(20, 2 * iterations_after_build_)))
+    build_preconditioner(A_s);
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void KrylovPressureSolver::build_preconditioner(const Matrix& A_s) {
-  const auto start = std::chrono::steady_clock::now();
   switch (settings_.preconditioner) {
     case Preconditioner::ic: pre_ = std::make_unique<IcPrecond>(A_s); break;
     case Preconditioner::ilut: pre_ = std::make_unique<IlutPrecond>(M_); break;
@@ -118,8 +122,7 @@ void KrylovPressureSolver::build_preconditioner(const Matrix& A_s) {
   }
   ++builds_;
   iterations_after_build_ = -1;  // set by the next solve
-  excess_seconds_ = 0;
-  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  excess_iterations_ = 0;
 }
 
 bool KrylovPressureSolver::solve_pinned(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations,
@@ -148,11 +151,9 @@ PoissonSolveStats KrylovPressureSolver::solve(Eigen::VectorXd b, Eigen::VectorXd
                              std::to_string(stats.iterations) +
                              " iterations (raise solver.max_iterations, or use solver.lisph_pressure_solver = \"direct\")");
   };
-  const auto start = std::chrono::steady_clock::now();
   const auto done = [&] {
     if (iterations_after_build_ < 0) iterations_after_build_ = stats.iterations;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    excess_seconds_ += std::max(0, stats.iterations - iterations_after_build_) * seconds / std::max(1, stats.iterations);
+    excess_iterations_ += std::max(0, stats.iterations - iterations_after_build_);
     return stats;
   };
   if (!singular()) {

@@ -5,17 +5,19 @@
 // step on the 60 x 60 cavity).
 //
 // A is not symmetric (a row next to a wall sees the dummies folded onto the
-// wall particles they copy, and no row sees the reverse coupling: on the
-// 60 x 60 cavity |A - A^T| / |A| = 0.05), so the Krylov method is BiCGSTAB
-// (Eigen), on A with one row pinned (closed domains, below), stopped when
-// |b - A q| <= tolerance |b|. Preconditioners (solver.lisph_preconditioner):
+// wall particles they copy, and no row sees the reverse coupling: on a
+// disordered 20 x 20 cavity |A - A^T| / |A| = 0.011, tests/
+// test_krylov_pressure.cpp), so the Krylov method is BiCGSTAB (Eigen's
+// bicgstab()), on A with one row pinned (closed domains, below), stopped when
+// |b - A q| <= solver.lisph_tolerance |b|. Preconditioners (solver.preconditioner):
 //   ic        an incomplete Cholesky factor of -A_s (Eigen::IncompleteCholesky,
 //             AMD ordering), A_s = S L S^T the couplings among the unknowns
 //             without the dummies: symmetric (equal volumes) and, without the
 //             dummies' columns, positive definite (its wall rows are strictly
 //             diagonally dominant), so the factor exists; it is close to A
-//             except in the wall rows. The default (fastest measured).
-//   ilut      Eigen's IncompleteLUT of the pinned A (drop tolerance 1e-4, fill 2);
+//             except in the wall rows. 60 x 60 cavity: ~120 iterations a step.
+//   ilut      Eigen's IncompleteLUT of the pinned A (drop tolerance 1e-4, fill 2):
+//             ~40 iterations a step; the default (the fastest measured, README);
 //   diagonal  Jacobi.
 //
 // Closed domains (no outlet): A 1 = 0, and b has a part no pressure can
@@ -32,7 +34,20 @@
 // solves' tolerance. Both solves are warm-started: q_1 from the previous
 // step's q_1 (the matrix changes little in a step), q_b from the previous
 // pressure (q_prev - q_prev[k] + lambda_prev q_1, its value at the previous
-// step's answer); WarmStart carries them from step to step.
+// step's answer); the solver object is kept from step to step for them.
+//
+// The preconditioner is not rebuilt every step: it only has to be close to
+// A, which changes little from one step to the next (the unknowns are the
+// same particles in the same order). It is rebuilt on the first step, when
+// the unknowns change (a particle taken out), and when the iterations since
+// the last rebuild beyond the first solve's add up to twice the first
+// solve's (at least 20; about what an ILUT build costs: ~70 ms against ~1 ms
+// an iteration, 33 iterations after a build on the 60 x 60 cavity), counted
+// in iterations so that a run is reproducible to the last bit. The unit
+// solve q_1 is needed only to tolerance / (the incompatible fraction of b),
+// since it enters q scaled by lambda; the last step's fraction sets it, and
+// if the answer's residual is then above twice the tolerance, the solve is
+// repeated with q_1 to the full tolerance.
 #pragma once
 
 #include <memory>
@@ -89,7 +104,7 @@ class KrylovPressureSolver {
   Eigen::VectorXd unit_;  // q_1 of the last solve (closed domains)
   double lambda_ = 0;     // lambda of the last solve
   int iterations_after_build_ = -1;   // the first solve's after the last build
-  double build_seconds_ = 0, excess_seconds_ = 0;  // the last build; the iterations beyond the first solve's since
+  int excess_iterations_ = 0;         // the iterations beyond the first solve's since the last build
   double last_incompatible_ = 1.0;    // the last solve's incompatible fraction
   std::size_t builds_ = 0;
   double setup_seconds_ = 0;
