@@ -236,8 +236,10 @@ TEST(LagrangianCavityLong, LisphPaperStepRunsToTenSecondsLosesNoParticleAndFollo
 }
 
 // lisph C_t = 0.2 to t = 2 s (417 steps), past the former blow-up (step 277,
-// t = 1.33 s): none lost, 1592 wall-guard pushes, max |u| 0.89 U, centrelines
-// within 0.027 U of EISPH's (Xu's law: 623 pushes, 0.71 U, 0.035 U). Bounds as above.
+// t = 1.33 s): none lost, 204 wall-guard pushes, max |u| 0.72 U, centrelines
+// within 0.018 U of EISPH's, with the shift per step of C_t = 1 (dt / C_t,
+// lisph_solver.hpp); with the shift A h |u| dt before it: 1592 pushes,
+// 0.89 U, 0.027 U (Xu's law then: 623 pushes, 0.71 U, 0.035 U). Bounds as above.
 TEST(LagrangianCavityLong, LisphSmallStepRunsPastTheFormerBlowUpLosesNoParticleAndFollowsEisph) {
   const LongRun r = long_cavity(SolverMethod::lisph, 0.2, 2.0);
   EXPECT_EQ(r.lost, 0u);
@@ -385,15 +387,20 @@ namespace {
 // The transport-velocity formulation (solver.wcsph_scheme = "tvf", the
 // default; Adami, Hu & Adams 2013, walls of Adami et al. 2012), wcsph_solver.hpp.
 // Couette start-up: the bound of classic wcsph (2 %: the acoustic transient of
-// the impulsive start); measured in the printout.
+// the impulsive start); measured max |u - u_exact| / U0 = 5.3e-3, 2.2e-3,
+// 1.9e-3, 1.0e-3 at t = 0.1, 0.5, 1, 3 s (Adami's ghost velocity instead of
+// the mirror rule: 0.15, 0.083, 0.060, 0.036, which the bound rejects).
 TEST(LagrangianCouette, TvfStartUpMatchesTheExactSeries) {
   couette_start_up(SolverMethod::wcsph, wcsph_default_courant, 0.02, WcsphScheme::tvf);
 }
 
-// TVF on the 20 x 20 cavity at Re = 100 to t = 2 s (C_t = 0.5): no particle
-// lost, the density within a few per cent (c = 10 U: M^2 = 1 %, plus the
-// start-up wave), centreline velocities near EISPH's (C_t = 0.2) at the same
-// time. Measured in the printout; bounds below.
+// TVF on the 20 x 20 cavity at Re = 100 to t = 2 s (C_t = 0.5, 1833 steps):
+// measured none lost, 1 wall-guard push, max |rho/rho0 - 1| 0.034 (the
+// start-up wave) and 0.013 at the end (c = 10 U: M^2 = 1 %), centreline
+// velocities within 0.074 U of EISPH's (C_t = 0.2) at the same time (the
+// compressible transient). Bounds: no loss; density at the end 0.05 (M^2
+// plus the wave's remnant); centrelines 0.1 U (1.35 times the measure;
+// classic wcsph's long-run bound is 0.25 U).
 TEST(LagrangianCavityLong, TvfRunsTheCavityLosesNoParticleAndFollowsEisph) {
   CaseConfig c = cavity_case(20, 0.01, SolverMethod::wcsph, wcsph_default_courant);
   c.solver.wcsph_scheme = WcsphScheme::tvf;
