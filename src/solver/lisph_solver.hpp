@@ -61,8 +61,8 @@
 // lid corner (0, 1): max |u| 0.35, 0.67, 1.04, 1.37, 1.94, 2.37 U at t =
 // 0.05 ... 0.30 s, all within 0.05 of that corner, the smallest particle
 // distance falling to 0.40, 0.19, 0.08 dx by t = 0.15, 0.2, 0.25 s; the wall
-// guard pushed 227 particles in 219 steps (about one a step, none in the
-// last 30 steps before the blow-up), so it is not the cause. The approximate
+// guard pushed 227 particles in 219 steps (about one a step; 6 in the last
+// 30 steps before the blow-up, none in the last 10), so it is not the cause. The approximate
 // projection u <- u* - G L^-1 D u* is not idempotent (L != D G): what it
 // leaves, D u^{n+1} != 0, is projected again at the next step, so its error
 // comes per step, not per unit time, and five times as many steps at C_t =
