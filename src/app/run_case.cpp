@@ -229,14 +229,15 @@ class CaseRun {
         "set-up {:.2f} s (pressure solver '{}' {:.2f} s)",
         particles.size(), particles.count(ParticleKind::fluid), particles.count(ParticleKind::boundary),
         particles.count(ParticleKind::inlet), particles.count(ParticleKind::outlet), particles.count(ParticleKind::dummy),
-        solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(), to_string(c.solver.pressure_solver),
+        solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(),
+        c.solver.method == SolverMethod::lisph ? to_string(c.solver.lisph_pressure_solver) : to_string(c.solver.pressure_solver),
         solver_.poisson_setup_seconds()));
     progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
                                  c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
                                  : c.solver.method == SolverMethod::lisph ? "nonincremental (Cummins & Rudman)"
-                                                                          : "none (wcsph: Tait equation)",
+                                                                          : (c.solver.wcsph_scheme == WcsphScheme::tvf ? "none (wcsph: transport-velocity formulation, p = rho0 c^2 (rho/rho0 - 1))" : "none (wcsph: Tait equation)"),
                                  to_string(c.solver.dummy_velocity), to_string(c.solver.outlet_pressure),
-                                 c.solver.method == SolverMethod::wcsph ? "Tait equation, p = 0 at rho0"
+                                 c.solver.method == SolverMethod::wcsph ? "equation of state, p = 0 at rho0"
                                  : solver_.pressure_singular()          ? "zero mean (closed domain)"
                                                                         : "set by the outlet",
                                  out_.string()));
@@ -386,8 +387,10 @@ class CaseRun {
         return fmt::format("  method lisph (particles moving; neighbours, operators and pressure matrix rebuilt every "
                            "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant);
       case SolverMethod::wcsph:
-        return fmt::format("  method wcsph (particles moving, Tait equation, c = {:g} m/s); dt = C_t min(0.4 h/(c + U), "
-                           "0.125 h^2/nu), {}", c.solver.sound_speed, courant);
+        return fmt::format("  method wcsph ({}, particles moving, c = {:g} m/s); dt = C_t min(0.4 h/(c + U), "
+                           "0.125 h^2/nu), {}",
+                           c.solver.wcsph_scheme == WcsphScheme::tvf ? "transport-velocity formulation" : "classic: Tait equation",
+                           c.solver.sound_speed, courant);
     }
     return {};
   }
@@ -701,7 +704,8 @@ class CaseRun {
           {"factorisation", times.factorisation / steps}}},
         {"particle_steps_per_second", static_cast<double>(particles.size()) * steps / std::max(1e-12, times.total())},
         {"pressure_solver",
-         {{"kind", to_string(config_.solver.pressure_solver)},
+         {{"kind", config_.solver.method == SolverMethod::lisph ? to_string(config_.solver.lisph_pressure_solver)
+                                                                 : to_string(config_.solver.pressure_solver)},
           {"unknowns", solver_.pressure_unknowns()},
           {"setup_seconds", solver_.poisson_setup_seconds()},
           {"iterations_mean", static_cast<double>(record_.poisson_iterations_total) / steps},
