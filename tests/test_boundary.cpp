@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -293,6 +294,117 @@ TEST(WallPressure, ProlongationCopiesTheLinkedUnknown) {
   // S P = I: restricting the prolongation gives the unknowns back.
   const Eigen::VectorXd back = wb.unknown_rows() * pressure;
   EXPECT_EQ((back - q).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace eisph
+
+namespace eisph {
+namespace {
+
+// A flat wall y = 0 (particles i dx, -6 <= i <= 6), fluid above up to 8 dx,
+// and three dummy layers below, each linked to the wall particle above it
+// (the lattice's own mirror and second points: no interpolation).
+struct FlatWall {
+  ParticleSet p;
+  std::vector<int> dummies;
+};
+template <class Field>
+FlatWall flat_wall(Field field) {
+  FlatWall w;
+  w.p.dx = 0.1;
+  std::vector<int> wall_of(13, -1);
+  for (int j = 0; j <= 8; ++j)
+    for (int i = -6; i <= 6; ++i) {
+      const double x = i * w.p.dx, y = j * w.p.dx;
+      const int a = w.p.add(x, y, w.p.dx * w.p.dx, j == 0 ? ParticleKind::boundary : ParticleKind::fluid);
+      if (j == 0) {
+        w.p.prescribed_u[static_cast<std::size_t>(a)] = field(x, 0.0);
+        wall_of[static_cast<std::size_t>(i + 6)] = a;
+      }
+    }
+  for (int j = -3; j <= -1; ++j)
+    for (int i = -6; i <= 6; ++i) {
+      const int d = w.p.add(i * w.p.dx, j * w.p.dx, w.p.dx * w.p.dx, ParticleKind::dummy);
+      w.p.link[static_cast<std::size_t>(d)] = wall_of[static_cast<std::size_t>(i + 6)];
+      w.dummies.push_back(d);
+    }
+  return w;
+}
+
+TEST(WallQuadratic, DummiesContinueAQuadraticField) {
+  // u = 1 + 0.3 x - 0.7 y + 2 x^2 - 1.1 x y + 0.9 y^2: the quadratic rule's
+  // u_d = 3 u_l - 3 u(x_m) + u(x_2m) is the Lagrange extrapolation along the
+  // normal, exact for it (to round-off, values O(1)); the mirror rule is off
+  // by u_yy y_d^2 = 1.8 y_d^2 (at least 0.018 here), which the test also checks.
+  const auto field = [](double x, double y) { return 1 + 0.3 * x - 0.7 * y + 2 * x * x - 1.1 * x * y + 0.9 * y * y; };
+  const FlatWall w = flat_wall(field);
+  const auto n = static_cast<Eigen::Index>(w.p.size());
+  for (const DummyVelocityRule rule : {DummyVelocityRule::quadratic, DummyVelocityRule::mirror}) {
+    const BoundaryConditions bc(w.p, rule);
+    EXPECT_EQ(bc.interpolated_mirror_points(), 0u);
+    Eigen::VectorXd u(n), v = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index a = 0; a < n; ++a) u[a] = field(w.p.x[static_cast<std::size_t>(a)], w.p.y[static_cast<std::size_t>(a)]);
+    bc.apply_velocity(u, v);
+    for (const int d : w.dummies) {
+      const auto ud = static_cast<std::size_t>(d);
+      const double exact = field(w.p.x[ud], w.p.y[ud]);
+      if (rule == DummyVelocityRule::quadratic) EXPECT_NEAR(u[d], exact, 1e-12) << "dummy " << d;
+      else EXPECT_NEAR(u[d], exact - 1.8 * w.p.y[ud] * w.p.y[ud], 1e-12) << "dummy " << d;
+    }
+  }
+}
+
+TEST(WallQuadratic, OffLatticePointsAreInterpolated) {
+  // One dummy off the lattice below the wall particle at the origin, at
+  // (0.3 dx, -dx): its points (-0.3 dx, dx) and (-0.6 dx, 2 dx) are
+  // interpolated by MLS, exact for quadratics, so the rule stays exact.
+  const auto field = [](double x, double y) { return 0.5 - 1.2 * x + 0.4 * y + 1.5 * x * x + 0.8 * x * y - 2.5 * y * y; };
+  FlatWall w = flat_wall(field);
+  int origin = -1;
+  for (std::size_t a = 0; a < w.p.size(); ++a)
+    if (w.p.kind[a] == ParticleKind::boundary && std::abs(w.p.x[a]) < 1e-12) origin = static_cast<int>(a);
+  const int d = w.p.add(0.3 * w.p.dx, -w.p.dx, w.p.dx * w.p.dx, ParticleKind::dummy);
+  w.p.link[static_cast<std::size_t>(d)] = origin;
+  const BoundaryConditions bc(w.p, DummyVelocityRule::quadratic);
+  EXPECT_EQ(bc.interpolated_mirror_points(), 2u);
+  const auto n = static_cast<Eigen::Index>(w.p.size());
+  Eigen::VectorXd u(n), v = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index a = 0; a < n; ++a) u[a] = field(w.p.x[static_cast<std::size_t>(a)], w.p.y[static_cast<std::size_t>(a)]);
+  bc.apply_velocity(u, v);
+  EXPECT_NEAR(u[d], field(0.3 * w.p.dx, -w.p.dx), 1e-10);
+}
+
+TEST(WallPressureNeumann, DummiesContinueAPressureWithTheWallGradient) {
+  // p = 2 + 0.4 x + g y + 1.3 x^2 - 0.6 x y + k y^2 with the wall's gradient
+  // grad p(x, 0) = (0.4 + 2.6 x, g - 0.6 x): the Neumann rule
+  // p_d = p(x_m) - (x_m - x_d) . grad p_l is exact for it; the copy rule
+  // gives p_l instead.
+  const double g = -1.7, k = 0.8;
+  const auto field = [&](double x, double y) { return 2 + 0.4 * x + g * y + 1.3 * x * x - 0.6 * x * y + k * y * y; };
+  const FlatWall w = flat_wall([](double, double) { return 0.0; });
+  const BoundaryConditions bc(w.p, DummyVelocityRule::quadratic, OutletPressure::extrapolate, 0, WallPressure::neumann);
+  ASSERT_EQ(bc.wall_pressure(), WallPressure::neumann);
+  const auto& links = bc.neumann_links();
+  ASSERT_EQ(links.size(), 13u);  // every wall particle has dummies below it
+  const auto& unknowns = bc.unknown_particles();
+  Eigen::VectorXd q(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t j = 0; j < unknowns.size(); ++j) {
+    const auto a = static_cast<std::size_t>(unknowns[j]);
+    q[static_cast<Eigen::Index>(j)] = field(w.p.x[a], w.p.y[a]);
+  }
+  Eigen::VectorXd p = bc.pressure_prolongation() * q + bc.pressure_offset();
+  Eigen::VectorXd gx(static_cast<Eigen::Index>(links.size())), gy(gx.size());
+  for (std::size_t j = 0; j < links.size(); ++j) {
+    const double x = w.p.x[static_cast<std::size_t>(links[j])];
+    gx[static_cast<Eigen::Index>(j)] = 0.4 + 2.6 * x;
+    gy[static_cast<Eigen::Index>(j)] = g - 0.6 * x;
+  }
+  bc.add_wall_pressure(p, gx, gy);
+  for (const int d : w.dummies) {
+    const auto ud = static_cast<std::size_t>(d);
+    EXPECT_NEAR(p[d], field(w.p.x[ud], w.p.y[ud]), 1e-12) << "dummy " << d;
+  }
 }
 
 }  // namespace

@@ -86,7 +86,18 @@ TEST_F(CaseReaderTypes, EveryEnumWordIsRead) {
             ProjectionScheme::stabilised);
   EXPECT_EQ(read_case(file, {"solver.dummy_velocity=mirror"}).solver.dummy_velocity,
             DummyVelocityRule::mirror);
+  EXPECT_EQ(read_case(file).solver.dummy_velocity, DummyVelocityRule::quadratic);
+  EXPECT_EQ(read_case(file).solver.wall_pressure, WallPressure::copy);
+  EXPECT_EQ(read_case(file, {"solver.wall_pressure=neumann"}).solver.wall_pressure, WallPressure::neumann);
   EXPECT_EQ(read_case(file, {"cavity.lid_corners=wall"}).cavity.lid_corners, LidCorners::wall);
+}
+
+TEST_F(CaseReaderTypes, NeumannWallPressureNeedsTheStabilisedProjection) {
+  const std::string message =
+      error_of(write_case("[solver]\nprojection = \"nonincremental\"\nwall_pressure = \"neumann\"\n"));
+  EXPECT_CONTAINS(message, "solver.wall_pressure");
+  EXPECT_CONTAINS(message, "stabilised");
+  EXPECT_CONTAINS(error_of(write_case("[solver]\nwall_pressure = \"dirichlet\"\n")), "solver.wall_pressure");
 }
 
 TEST_F(CaseReaderTypes, IntegerIsAcceptedForADoubleKey) {

@@ -113,7 +113,27 @@ CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double 
           l2_error(solver, read_reference("fv/cavity_re100_p_horizontal_centerline.csv", 1), Profile::p_horizontal)};
 }
 
-// The default scheme: stabilised projection, mirror rule, semi-implicit step.
+// The default scheme: stabilised projection, quadratic wall rule, semi-implicit step.
+TEST(CavityRe100, QuadraticWallRuleCutsThePressureError) {
+  const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::quadratic, 0.0);
+  const CavityResult mirror = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.0);
+  ASSERT_TRUE(r.steady && mirror.steady);
+  std::printf("quadratic 30 x 30: Ghia u %.4f v %.4f; FV u %.4f v %.4f p %.4f\n", r.l2_u, r.l2_v, r.fv_u, r.fv_v,
+              r.fv_p);
+  // Measured against FV: u 0.0146, v 0.0057, p 0.0327 (mirror: 0.0130,
+  // 0.0129, 0.0351); against Ghia u 0.0142, v 0.0414. Bounds: measured plus
+  // 25 %. At Re = 100 and N = 30 the lid corners dominate p's error; the
+  // gain in p is at Re = 400 and 1000 (README: 0.106 -> 0.015 at N = 60).
+  EXPECT_LT(r.fv_u, 0.018);
+  EXPECT_LT(r.fv_v, 0.0072);
+  EXPECT_LT(r.fv_p, 0.041);
+  EXPECT_LT(r.l2_u, 0.018);
+  EXPECT_LT(r.l2_v, 0.052);
+  EXPECT_LT(r.fv_v, 0.6 * mirror.fv_v);
+  EXPECT_LT(r.fv_p, mirror.fv_p);
+}
+
+// The mirror rule with the same scheme.
 TEST(CavityRe100, StabilisedReachesSteadyStateCloseToGhia) {
   const CavityResult r = run_cavity(ProjectionScheme::stabilised, DummyVelocityRule::mirror, 0.0);
   ASSERT_TRUE(r.steady) << "not steady after " << r.steps << " steps";
@@ -211,6 +231,9 @@ TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
       c.solver.projection = scheme;
       c.solver.pressure_solver = solver_kind;
       eisph::testing::use_explicit_predictor(c);
+      // The mirror rule: with the quadratic rule, the paper's projection and
+      // the cg solver's lagged dummies (below) blow up on this 16 x 16 case.
+      c.solver.dummy_velocity = DummyVelocityRule::mirror;
       EisphSolver solver(c);
       StepResult r;
       do {

@@ -229,11 +229,13 @@ class CaseRun {
         particles.count(ParticleKind::inlet), particles.count(ParticleKind::outlet), particles.count(ParticleKind::dummy),
         solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(), to_string(c.solver.pressure_solver),
         solver_.poisson_setup_seconds()));
-    progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
+    progress.message(fmt::format("  projection {}, dummy velocity rule {}, wall pressure {}, outlet pressure {}; pressure level: {}; writing to {}",
                                  c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
                                  : c.solver.method == SolverMethod::lisph ? "nonincremental (Cummins & Rudman)"
                                                                           : "none (wcsph: Tait equation)",
-                                 to_string(c.solver.dummy_velocity), to_string(c.solver.outlet_pressure),
+                                 to_string(c.solver.dummy_velocity),
+                                 c.solver.method == SolverMethod::eisph ? to_string(c.solver.wall_pressure) : "copy",
+                                 to_string(c.solver.outlet_pressure),
                                  c.solver.method == SolverMethod::wcsph ? "Tait equation, p = 0 at rho0"
                                  : solver_.pressure_singular()          ? "zero mean (closed domain)"
                                                                         : "set by the outlet",
@@ -666,6 +668,7 @@ class CaseRun {
         {"scheme",
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
+          {"wall_pressure", config_.solver.method == SolverMethod::eisph ? to_string(config_.solver.wall_pressure) : "copy"},
           {"outlet_pressure", to_string(config_.solver.outlet_pressure)},
           {"pressure_gradient", to_string(config_.solver.pressure_gradient)},
           {"mirror_points_interpolated", solver_.interpolated_mirror_points()},

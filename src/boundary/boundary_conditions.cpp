@@ -25,15 +25,16 @@ class MirrorRows {
       if (particles.kind[a] != ParticleKind::dummy) at_node_.emplace(node_key(particles.x[a], particles.y[a]), static_cast<int>(a));
   }
 
-  // Adds dummy d (row `row` of the rows being built); returns the row's entries
-  // once build() has run, through entries(row).
-  void add(int row, int d) {
+  // Adds the point x_l + factor (x_l - x_d) for dummy d (linked to l) as row
+  // `row` of the rows being built: factor 1 is the mirror point x_m, 2 the
+  // point x_2m twice as far along the normal.
+  void add(int row, int d, double factor = 1) {
     const auto ud = static_cast<std::size_t>(d), l = static_cast<std::size_t>(particles_.link[ud]);
-    double xm = particles_.x[l] + particles_.separation_x(particles_.x[l], particles_.x[ud]);
+    double xm = particles_.x[l] - factor * particles_.separation_x(particles_.x[ud], particles_.x[l]);
     if (particles_.period_x > 0)
       xm = particles_.x_origin + std::fmod(std::fmod(xm - particles_.x_origin, particles_.period_x) + particles_.period_x,
                                            particles_.period_x);
-    const double ym = 2 * particles_.y[l] - particles_.y[ud];
+    const double ym = particles_.y[l] + factor * (particles_.y[l] - particles_.y[ud]);
     const auto it = at_node_.find(node_key(xm, ym));
     if (it != at_node_.end()) {
       const auto b = static_cast<std::size_t>(it->second);
@@ -73,6 +74,7 @@ class MirrorRows {
           add_rows(build_mls_interpolation(particles_, kernel, {interpolated_points_[k]}, excluded), k);
         } catch (const std::runtime_error&) {
           rows[static_cast<std::size_t>(interpolated_row_[k])].emplace_back(fallback_[k], 1.0);
+          void_rows_.push_back(interpolated_row_[k]);
           ++voids_;
         }
       }
@@ -82,6 +84,7 @@ class MirrorRows {
 
   std::size_t interpolated() const { return interpolated_points_.size(); }
   std::size_t voids() const { return voids_; }  // mirror points left to the copy rule (build())
+  const std::vector<int>& void_rows() const { return void_rows_; }  // their rows
 
  private:
   long long node_key(double px, double py) const {
@@ -97,14 +100,15 @@ class MirrorRows {
   std::vector<int> interpolated_row_;
   std::vector<SamplePoint> interpolated_points_;
   std::vector<int> fallback_;  // the linked particle of each interpolated mirror point
+  std::vector<int> void_rows_;
   std::size_t voids_ = 0;
 };
 
 }  // namespace
 
 BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVelocityRule rule, OutletPressure outlet,
-                                       double h)
-    : rule_(rule) {
+                                       double h, WallPressure wall)
+    : rule_(rule), wall_pressure_(wall) {
   const std::size_t n = particles.size();
   if (h <= 0) h = 1.2 * particles.dx;
   unknown_of_.assign(n, -1);
@@ -132,19 +136,29 @@ BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVeloci
     }
   }
 
-  // Which dummies need their mirror point: wall dummies under the mirror
-  // velocity rule (velocity), outlet dummies under extrapolation (pressure).
+  // Which dummies need their mirror point x_m: wall dummies under the mirror
+  // and quadratic velocity rules, wall and inlet dummies under the Neumann
+  // pressure rule, outlet dummies under extrapolation; and x_2m: wall dummies
+  // under the quadratic rule.
   const auto link_kind = [&](int d) { return particles.kind[static_cast<std::size_t>(particles.link[static_cast<std::size_t>(d)])]; };
-  MirrorRows mirrors(particles, h);
+  const bool mirrored_velocity = rule_ == DummyVelocityRule::mirror || rule_ == DummyVelocityRule::quadratic;
+  const bool neumann = wall == WallPressure::neumann;
+  MirrorRows mirrors(particles, h), far_mirrors(particles, h);
   for (std::size_t k = 0; k < dummy_.size(); ++k) {
     const ParticleKind lk = link_kind(dummy_[k]);
-    if ((lk == ParticleKind::boundary && rule_ == DummyVelocityRule::mirror) ||
+    const int row = static_cast<int>(k);
+    if ((lk == ParticleKind::boundary && (mirrored_velocity || neumann)) || (lk == ParticleKind::inlet && neumann) ||
         (lk == ParticleKind::outlet && outlet == OutletPressure::extrapolate))
-      mirrors.add(static_cast<int>(k), dummy_[k]);
+      mirrors.add(row, dummy_[k]);
+    if (lk == ParticleKind::boundary && rule_ == DummyVelocityRule::quadratic) far_mirrors.add(row, dummy_[k], 2.0);
   }
-  interpolated_mirrors_ = mirrors.interpolated();
+  interpolated_mirrors_ = mirrors.interpolated() + far_mirrors.interpolated();
   const auto mirror = mirrors.build(dummy_.size());
-  mirror_voids_ = mirrors.voids();
+  const auto far_mirror = far_mirrors.build(dummy_.size());
+  mirror_voids_ = mirrors.voids() + far_mirrors.voids();
+  std::vector<bool> in_void(dummy_.size(), false), far_in_void(dummy_.size(), false);
+  for (const int row : mirrors.void_rows()) in_void[static_cast<std::size_t>(row)] = true;
+  for (const int row : far_mirrors.void_rows()) far_in_void[static_cast<std::size_t>(row)] = true;
 
   // Dummy velocity R (dummies x particles) and pressure P, p_fixed.
   Triplets velocity, pressure;
@@ -153,33 +167,56 @@ BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVeloci
     if (unknown_of_[a] >= 0) pressure.emplace_back(static_cast<int>(a), unknown_of_[a], 1.0);
     if (particles.kind[a] == ParticleKind::outlet) pressure_offset_[static_cast<Eigen::Index>(a)] = particles.prescribed_p[a];
   }
+  // p_d = sum_j M_j p_j + base: the unknowns' weights to P, the outlets' to p_fixed.
+  const auto mirrored_pressure = [&](int d, const std::vector<std::pair<int, double>>& weights, double base) {
+    for (const auto& [j, w] : weights) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (unknown_of_[uj] >= 0) pressure.emplace_back(d, unknown_of_[uj], w);
+      else base += w * particles.prescribed_p[uj];  // an outlet particle
+    }
+    pressure_offset_[d] = base;
+  };
+  std::vector<int> neumann_link_of;  // per Neumann dummy, its link's index in neumann_link_
+  std::vector<int> link_slot(n, -1);
   for (std::size_t k = 0; k < dummy_.size(); ++k) {
     const int d = dummy_[k];
-    const int l = particles.link[static_cast<std::size_t>(d)];
+    const auto ud = static_cast<std::size_t>(d);
+    const int l = particles.link[ud];
+    const auto ul = static_cast<std::size_t>(l);
     const ParticleKind lk = link_kind(d);
     const int row = static_cast<int>(k);
-    if (lk == ParticleKind::boundary && rule_ == DummyVelocityRule::mirror) {
+    if (lk == ParticleKind::boundary && rule_ == DummyVelocityRule::quadratic && !far_in_void[k] && !in_void[k]) {
+      velocity.emplace_back(row, l, 3.0);  // the Lagrange weights of s = 0, 1, 2 at s = -1
+      for (const auto& [j, w] : mirror[k]) velocity.emplace_back(row, j, -3.0 * w);
+      for (const auto& [j, w] : far_mirror[k]) velocity.emplace_back(row, j, w);
+    } else if (lk == ParticleKind::boundary && mirrored_velocity) {
       velocity.emplace_back(row, l, 2.0);
       for (const auto& [j, w] : mirror[k]) velocity.emplace_back(row, j, -w);
     } else {
       velocity.emplace_back(row, l, 1.0);
     }
-    if (lk != ParticleKind::outlet) {
-      pressure.emplace_back(d, unknown_of_[static_cast<std::size_t>(l)], 1.0);
+    if (lk == ParticleKind::outlet) {
+      const double p_out = particles.prescribed_p[ul];
+      if (outlet == OutletPressure::copy) pressure_offset_[d] = p_out;
+      else {
+        std::vector<std::pair<int, double>> minus;
+        for (const auto& [j, w] : mirror[k]) minus.emplace_back(j, -w);
+        mirrored_pressure(d, minus, 2 * p_out);
+      }
       continue;
     }
-    const double p_out = particles.prescribed_p[static_cast<std::size_t>(l)];
-    if (outlet == OutletPressure::copy) {
-      pressure_offset_[d] = p_out;
+    if (!neumann || in_void[k]) {
+      pressure.emplace_back(d, unknown_of_[ul], 1.0);
       continue;
     }
-    double offset = 2 * p_out;
-    for (const auto& [j, w] : mirror[k]) {
-      const auto uj = static_cast<std::size_t>(j);
-      if (unknown_of_[uj] >= 0) pressure.emplace_back(d, unknown_of_[uj], -w);
-      else offset -= w * particles.prescribed_p[uj];  // an outlet particle
+    // Neumann: p_d = p(x_m) - (x_m - x_d) . grad p_l, x_m - x_d = 2 (x_l - x_d)
+    mirrored_pressure(d, mirror[k], 0.0);
+    if (link_slot[ul] < 0) {
+      link_slot[ul] = static_cast<int>(neumann_link_.size());
+      neumann_link_.push_back(l);
     }
-    pressure_offset_[d] = offset;
+    neumann_dummy_.push_back({d, link_slot[ul], -2.0 * particles.separation_x(particles.x[ul], particles.x[ud]),
+                              -2.0 * (particles.y[ul] - particles.y[ud])});
   }
   dummy_velocity_.resize(static_cast<Eigen::Index>(dummy_.size()), static_cast<Eigen::Index>(n));
   dummy_velocity_.setFromTriplets(velocity.begin(), velocity.end());
@@ -236,6 +273,12 @@ void BoundaryConditions::apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const {
     work_.noalias() = dummy_velocity_ * (*f);
     for (std::size_t k = 0; k < dummy_.size(); ++k) (*f)[dummy_[k]] = work_[static_cast<Eigen::Index>(k)];
   }
+}
+
+void BoundaryConditions::add_wall_pressure(Eigen::VectorXd& p, const Eigen::VectorXd& gx,
+                                           const Eigen::VectorXd& gy) const {
+  for (const auto& nd : neumann_dummy_)
+    p[nd.dummy] += nd.minus_ex * gx[nd.link] + nd.minus_ey * gy[nd.link];
 }
 
 void BoundaryConditions::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<false>(u, v); }

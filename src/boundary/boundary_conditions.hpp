@@ -8,8 +8,10 @@
 // and dummies outside each, linked to one of them (l), take:
 //   velocity  wall    copy    u_d = u_l                            (paper; first order)
 //                     mirror  u_d = 2 u_l - u(x_m),  x_m = 2 x_l - x_d   (default)
+//                     quadratic  u_d = 3 u_l - 3 u(x_m) + u(x_2m),  x_2m = 3 x_l - 2 x_d
 //             inlet, outlet   u_d = u_l
-//   pressure  wall, inlet     p_d = p_l                            (paper)
+//   pressure  wall, inlet  copy     p_d = p_l                      (paper)
+//                          neumann  p_d = p(x_m) - (x_m - x_d) . grad p_l
 //             outlet  copy         p_d = p_l                       (paper)
 //                     extrapolate  p_d = 2 p_l - p(x_m)            (default)
 // u(x_m) is the particle sitting at the mirror point when there is one (a
@@ -17,6 +19,20 @@
 // the non-dummy particles around it (curved walls, moving particles); with
 // too few particles there for the fit (a void among moving particles), the
 // copy rule.
+// The mirror rule is the odd reflection about the wall value: u_d is off by
+// d^2 u_nn, which the Laplacian of the first rows turns into an O(1) error.
+// The quadratic rule is exact for quadratic u along the normal (the
+// Lagrange extrapolation through s = 0, d, 2d to -d has weights 3, -3, 1).
+// The Neumann pressure rule makes p_d the even reflection of p about the
+// wall corrected by the wall's pressure gradient, exact for quadratic p
+// along the normal. At a wall at rest or sliding along itself, and at an
+// inlet whose velocity is normal to it and uniform along it, u . grad u = 0
+// and du/dt = 0, so the momentum equation there is
+//   grad p_l = rho (nu lap u + F)_l
+// (both components, so corner dummies on the diagonal are covered too). The
+// solver evaluates it with its own Laplacian at the wall particles, whose
+// supports the quadratic velocity rule makes consistent, and adds the
+// offsets with add_wall_pressure(); P folds p(x_m) onto the unknowns.
 // Periodic ends need nothing here: the neighbour pairs wrap round.
 //
 // The pressure of the Poisson equation lives on the fluid, wall and inlet
@@ -55,7 +71,8 @@ class BoundaryConditions {
  public:
   // h: the kernel's smoothing length for the MLS mirror interpolation (0: 1.2 dx).
   BoundaryConditions(const ParticleSet& particles, DummyVelocityRule rule,
-                     OutletPressure outlet = OutletPressure::extrapolate, double h = 0);
+                     OutletPressure outlet = OutletPressure::extrapolate, double h = 0,
+                     WallPressure wall = WallPressure::copy);
 
   // Particle index of each pressure unknown, and the unknown of each particle (-1: none).
   const std::vector<int>& unknown_particles() const { return unknown_particle_; }
@@ -65,6 +82,13 @@ class BoundaryConditions {
   const Eigen::VectorXd& pressure_offset() const { return pressure_offset_; }
   // S (unknowns x particles): the rows of the unknowns.
   const SparseMatrix& unknown_rows() const { return restriction_; }
+  // The Neumann pressure rule: the wall and inlet particles whose pressure
+  // gradient the dummies need (empty under the copy rule), and
+  //   p_d += -(x_m - x_d) . (gx, gy)_k   for each Neumann dummy d, k its link's slot
+  // (gx, gy: the pressure gradient at neumann_links(), in that order).
+  WallPressure wall_pressure() const { return wall_pressure_; }
+  const std::vector<int>& neumann_links() const { return neumann_link_; }
+  void add_wall_pressure(Eigen::VectorXd& p, const Eigen::VectorXd& gx, const Eigen::VectorXd& gy) const;
   // True when an outlet fixes the pressure level (the Poisson matrix is nonsingular).
   bool has_outlet() const { return has_outlet_; }
 
@@ -99,6 +123,13 @@ class BoundaryConditions {
   void apply(Eigen::VectorXd& u, Eigen::VectorXd& v) const;
 
   DummyVelocityRule rule_;
+  WallPressure wall_pressure_;
+  struct NeumannDummy {
+    int dummy, link;             // particle index, slot in neumann_link_
+    double minus_ex, minus_ey;   // -(x_m - x_d)
+  };
+  std::vector<int> neumann_link_;
+  std::vector<NeumannDummy> neumann_dummy_;
   std::vector<int> prescribed_;            // wall and inlet particles
   std::vector<double> prescribed_u_, prescribed_v_;
   std::vector<int> dummy_;                 // dummy particle indices

@@ -16,8 +16,19 @@ namespace eisph {
 enum class DummyVelocityRule {
   copy,    // u_dummy = u_wall (the paper's rule; first order at walls)
   mirror,  // u_dummy = 2 u_wall - u(mirror point), the mirror point being
-           // 2 x_link - x_dummy (second order at flat walls); default
+           // 2 x_link - x_dummy: the odd reflection, off by d^2 u_nn
+  quadratic,  // u_dummy = 3 u_wall - 3 u(x_m) + u(x_2m), x_2m = 3 x_link - 2 x_dummy:
+              // the quadratic through the wall and two points along the normal,
+              // so that the Laplacian next to the wall is consistent (default)
 };
+
+// What the dummies outside walls and inlets hold for the pressure.
+enum class WallPressure {
+  copy,     // p_dummy = p_wall (the paper's): dp/dn = 0, first order
+  neumann,  // p_dummy = p(x_m) - (x_m - x_dummy) . grad p_wall, grad p_wall from the
+            // momentum equation at the wall, rho (nu lap u + F) (boundary/boundary_conditions.hpp)
+};
+constexpr const char* to_string(WallPressure w) { return w == WallPressure::neumann ? "neumann" : "copy"; }
 
 // Fractional-step variant.
 enum class ProjectionScheme {
@@ -74,7 +85,9 @@ enum class SolverMethod {
 };
 
 // The case-file words of the choices above (the reader accepts exactly these).
-constexpr const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
+constexpr const char* to_string(DummyVelocityRule r) {
+  return r == DummyVelocityRule::mirror ? "mirror" : r == DummyVelocityRule::quadratic ? "quadratic" : "copy";
+}
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
 }
@@ -234,9 +247,10 @@ struct CaseConfig {
     // (Mach <= 0.1, density variations ~ 1 %); not in the file: 10 U_ref
     double sound_speed = 0;
     ProjectionScheme projection = ProjectionScheme::stabilised;
-    DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
+    DummyVelocityRule dummy_velocity = DummyVelocityRule::quadratic;
     PressureSolver pressure_solver = PressureSolver::direct;
     OutletPressure outlet_pressure = OutletPressure::extrapolate;
+    WallPressure wall_pressure = WallPressure::copy;  // eisph with the stabilised projection only
     PressureGradient pressure_gradient = PressureGradient::difference;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...

@@ -375,7 +375,9 @@ std::vector<KeyDescriptor> make_case_keys() {
                                  member(&C::solver, &C::Solver::projection)),
       word_key<DummyVelocityRule>(
           "solver.dummy_velocity",
-          {{"copy", DummyVelocityRule::copy}, {"mirror", DummyVelocityRule::mirror}},
+          {{"copy", DummyVelocityRule::copy},
+           {"mirror", DummyVelocityRule::mirror},
+           {"quadratic", DummyVelocityRule::quadratic}},
           member(&C::solver, &C::Solver::dummy_velocity)),
       word_key<PressureSolver>("solver.pressure_solver",
                                {{"direct", PressureSolver::direct},
@@ -386,6 +388,9 @@ std::vector<KeyDescriptor> make_case_keys() {
                                {{"extrapolate", OutletPressure::extrapolate},
                                 {"copy", OutletPressure::copy}},
                                member(&C::solver, &C::Solver::outlet_pressure)),
+      word_key<WallPressure>("solver.wall_pressure",
+                             {{"copy", WallPressure::copy}, {"neumann", WallPressure::neumann}},
+                             member(&C::solver, &C::Solver::wall_pressure)),
       word_key<PressureGradient>("solver.pressure_gradient",
                                  {{"difference", PressureGradient::difference},
                                   {"symmetric", PressureGradient::symmetric}},
@@ -972,6 +977,11 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
                                 "the explicit predictor's stability limit)");
     if (steady && config.time.steady_tolerance == 0)
       origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
+    if (config.solver.wall_pressure == WallPressure::neumann &&
+        config.solver.projection != ProjectionScheme::stabilised)
+      origins.fail("solver.wall_pressure",
+                   "\"neumann\" needs solver.projection = \"stabilised\" (the wall pressure gradient is "
+                   "refreshed from the velocity between the pressure increments)");
     return;
   }
   // lisph and wcsph advance their particles with eq. 22's fixed step

@@ -46,7 +46,8 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       particles_(make_case_particles(config)),
       kernel_(config.kernel.h_over_dx * particles_.dx),
       operators_(build_sph_operators(particles_, config.kernel, config.solver.pressure_gradient)),
-      boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h()),
+      boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h(),
+                config.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, config.solver)),
       cfl_step_(particles_, config.reference.velocity, cfl_options(config)),
       u_ref_(config.reference.velocity),
@@ -68,6 +69,16 @@ EisphSolver::EisphSolver(const CaseConfig& config)
   state_.v = Eigen::VectorXd::Zero(n);
   state_.p = boundary_.pressure_offset();        // outlets at their pressure, the rest 0
   boundary_.apply_velocity(state_.u, state_.v);  // fluid at rest; walls and inlets moving from t = 0
+  if (!boundary_.neumann_links().empty()) {
+    // The Laplacian's rows at the Neumann rule's wall and inlet particles.
+    std::vector<Eigen::Triplet<double>> select;
+    const auto& links = boundary_.neumann_links();
+    for (std::size_t k = 0; k < links.size(); ++k) select.emplace_back(static_cast<int>(k), links[k], 1.0);
+    SparseMatrix rows(static_cast<Eigen::Index>(links.size()), n);
+    rows.setFromTriplets(select.begin(), select.end());
+    wall_laplacian_ = rows * laplacian_;
+  }
+  refresh_wall_pressure();
   fixed_source_ = boundary_.unknown_rows() * (laplacian_ * boundary_.pressure_offset());
   const auto& unknowns = boundary_.unknown_particles();
   wall_rows_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
@@ -96,6 +107,7 @@ void EisphSolver::set_state(FlowState state) {
   if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
     throw std::invalid_argument("EisphSolver::set_state: field sizes do not match the particles");
   state_ = std::move(state);
+  refresh_wall_pressure();
   u_prev_.resize(0);  // a restart starts BDF2 again with one backward-Euler step
   v_prev_.resize(0);
   dt_planned_ = 0;
@@ -215,6 +227,20 @@ void EisphSolver::unpack_state(const Eigen::VectorXd& x) {
   state_.u = E * x.head(m) + boundary_.velocity_offset_u();
   state_.v = E * x.segment(m, m) + boundary_.velocity_offset_v();
   state_.p = boundary_.pressure_prolongation() * x.tail(x.size() - 2 * m) + boundary_.pressure_offset();
+  refresh_wall_pressure();
+}
+
+// The Neumann wall pressure rule: the dummies of walls and inlets from the
+// current unknowns and the wall pressure gradient of the current velocity,
+//   p = P S p + p_fixed,  p_d += -(x_m - x_d) . rho (nu L u + F)_l
+void EisphSolver::refresh_wall_pressure() {
+  if (boundary_.neumann_links().empty()) return;
+  state_.p = boundary_.pressure_prolongation() * (boundary_.unknown_rows() * state_.p) + boundary_.pressure_offset();
+  Eigen::VectorXd gx = rho_ * (nu_ * (wall_laplacian_ * state_.u));
+  Eigen::VectorXd gy = rho_ * (nu_ * (wall_laplacian_ * state_.v));
+  gx.array() += rho_ * force_x_;
+  gy.array() += rho_ * force_y_;
+  boundary_.add_wall_pressure(state_.p, gx, gy);
 }
 
 // Steady mode, after the plain step: the Anderson-accelerated state from
@@ -301,6 +327,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   else state_.p = q_all_ + boundary_.pressure_offset();
   state_.time += dt_;
   ++state_.step;
+  refresh_wall_pressure();
   if (steady_mode) accelerate(x_before, result);
   result.max_speed = ((state_.u.array().square() + state_.v.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
   result.dt = dt_;

@@ -92,6 +92,7 @@ class EisphSolver final : public FlowSolver {
   void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
   Eigen::VectorXd pack_state() const;
   void unpack_state(const Eigen::VectorXd& x);
+  void refresh_wall_pressure();
 
   // First member, so that setup_seconds() covers the whole construction.
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
@@ -121,6 +122,7 @@ class EisphSolver final : public FlowSolver {
   Eigen::VectorXd u_prev_, v_prev_;       // u^{n-1} (BDF2)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)
+  SparseMatrix wall_laplacian_;           // solver.wall_pressure = "neumann": L's rows at boundary_.neumann_links()
   Eigen::VectorXd fixed_source_;          // S L p_fixed: the outlet pressures' share of A p (paper projection)
   FlowState state_;
   PhaseTimes times_;
