@@ -111,8 +111,8 @@ TEST_F(CaseGeometryRead, DuctFillsTheChannelGeometry) {
 
   EXPECT_EQ(config.reference.velocity, 0.3);
   EXPECT_EQ(config.reference.length, 0.1);
-  EXPECT_EQ(config.fluid.body_force_x, 0.25);
-  EXPECT_EQ(config.fluid.body_force_y, -9.81);
+  EXPECT_EQ(config.fluid.body_force.x().constant(), 0.25);
+  EXPECT_EQ(config.fluid.body_force.y().constant(), -9.81);
   EXPECT_EQ(config.solver.outlet_pressure, OutletPressure::copy);
   EXPECT_EQ(config.output.profile_times, (std::vector<double>{0.1, 0.5, 1.0, 3.0}));
 
@@ -138,7 +138,7 @@ TEST_F(CaseGeometryRead, DefaultsOfTheOptionalKeys) {
   EXPECT_EQ(g.left.kind, EndKind::wall);
   EXPECT_EQ(g.right.kind, EndKind::wall);
   EXPECT_EQ(config.solver.outlet_pressure, OutletPressure::extrapolate);
-  EXPECT_EQ(config.fluid.body_force_x, 0.0);
+  EXPECT_EQ(config.fluid.body_force.x().constant(), 0.0);
   EXPECT_TRUE(config.output.lines.empty());
   EXPECT_TRUE(config.output.profile_times.empty());
 }
@@ -276,7 +276,7 @@ TEST_F(CaseCavityPreset, LidCornersReferenceLinesAndBodyForceOfTheFile) {
   EXPECT_FALSE(config.geometry.ends_own_corners);
   EXPECT_EQ(config.reference.velocity, 2.0);
   EXPECT_EQ(config.reference.length, 1.0);
-  EXPECT_EQ(config.fluid.body_force_y, -1.0);
+  EXPECT_EQ(config.fluid.body_force.y().constant(), -1.0);
   EXPECT_EQ(config.output.profile_times, (std::vector<double>{1, 10}));
   ASSERT_EQ(config.output.lines.size(), 1u);
   EXPECT_EQ(config.output.lines[0].name, "diagonal");
@@ -336,8 +336,8 @@ TEST_F(CaseGeometryOverrides, EveryNewScalarKeyCanBeSet) {
   EXPECT_EQ(config.solver.outlet_pressure, OutletPressure::extrapolate);
   EXPECT_EQ(config.reference.velocity, 0.2);
   EXPECT_EQ(config.reference.length, 0.2);
-  EXPECT_EQ(config.fluid.body_force_x, 1.0);
-  EXPECT_EQ(config.fluid.body_force_y, 2.0);
+  EXPECT_EQ(config.fluid.body_force.x().constant(), 1.0);
+  EXPECT_EQ(config.fluid.body_force.y().constant(), 2.0);
 }
 
 TEST_F(CaseGeometryOverrides, TypesAndWordsOfTheEnds) {

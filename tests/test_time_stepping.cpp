@@ -217,7 +217,7 @@ TEST(TimeOrder, Bdf2IsSecondOrderOnBodyForcePoiseuilleStartUp) {
     c.geometry.left.kind = c.geometry.right.kind = EndKind::periodic;
     c.reference.velocity = u_max;
     c.fluid.nu = nu;
-    c.fluid.body_force_x = F;
+    c.fluid.body_force = BodyForce(F, 0.0);
     c.time.dt_max = dt;
     c.time.viscous_number = 10;  // dt_max sets the step (nu dt/dx^2 = 2.6 at dt = 0.1)
     c.solver.momentum_tolerance = 1e-12;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case/geometry_spec.hpp"
+#include "physics/body_force.hpp"
 
 namespace eisph {
 
@@ -188,7 +189,9 @@ struct CaseConfig {
   struct Fluid {
     double rho = 1.0;   // density (kg/m^3), > 0
     double nu = 0.01;   // kinematic viscosity (m^2/s), > 0
-    double body_force_x = 0, body_force_y = 0;  // F per unit mass (m/s^2), any
+    // F per unit mass (m/s^2): two numbers, or expressions of x, y, t
+    // (physics/body_force.hpp); none by default.
+    BodyForce body_force;
   } fluid;
 
   // [kernel]

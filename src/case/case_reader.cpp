@@ -76,7 +76,7 @@ struct Interval {
 // ---------------------------------------------------------------------------
 // Key descriptors.
 
-enum class ValueKind { real, integer, word, text, expression, pair, numbers, points, flag };
+enum class ValueKind { real, integer, word, text, expression, pair, numbers, points, flag, force };
 
 struct WordIndex {
   std::size_t index;
@@ -84,7 +84,7 @@ struct WordIndex {
 
 // A value that has passed its key's checks, ready to be stored.
 using CheckedValue = std::variant<double, int, WordIndex, std::string, ScalarFunction, Point,
-                                  std::vector<double>, std::vector<Point>, bool>;
+                                  std::vector<double>, std::vector<Point>, bool, BodyForce>;
 
 // Where a value goes: the config and, for a key of a [[table]] element, the
 // element's index.
@@ -170,6 +170,16 @@ KeyDescriptor pair_key(std::string name, Setter set) {
   return {std::move(name), ValueKind::pair, {}, {}, "an array of 2 numbers",
           [set](CaseConfig& config, std::size_t element, const CheckedValue& value) {
             set(config, element, std::get<Point>(value));
+          }};
+}
+
+// [fx, fy], each a number or an expression of x, y and t.
+template <class Field>
+KeyDescriptor force_key(std::string name, Field field) {
+  return {std::move(name), ValueKind::force, {}, {},
+          "an array of 2 numbers or expressions of x, y, t (strings)",
+          [field](CaseConfig& config, std::size_t element, const CheckedValue& value) {
+            field(config, element) = std::get<BodyForce>(value);
           }};
 }
 
@@ -328,10 +338,7 @@ std::vector<KeyDescriptor> make_case_keys() {
 
       real_key("fluid.rho", Interval::above(0), member(&C::fluid, &C::Fluid::rho)),
       real_key("fluid.nu", Interval::above(0), member(&C::fluid, &C::Fluid::nu)),
-      pair_key("fluid.body_force", [](C& config, std::size_t, Point force) {
-        config.fluid.body_force_x = force[0];
-        config.fluid.body_force_y = force[1];
-      }),
+      force_key("fluid.body_force", member(&C::fluid, &C::Fluid::body_force)),
 
       real_key("kernel.h_over_dx", Interval::closed(1, 2), member(&C::kernel, &C::Kernel::h_over_dx)),
       real_key("kernel.eta_over_h", Interval::left_open(0, 1),
@@ -727,6 +734,29 @@ std::vector<Point> checked_points(const KeyDescriptor& key, const toml::node& no
   return points;
 }
 
+BodyForce checked_force(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
+  const auto* array = node.as_array();
+  if (!array || array->size() != 2) reject(key, node, origin, key.allowed);
+  SpaceTimeFunction component[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const toml::node& element = *array->get(i);
+    if (const auto* text = element.as_string()) {
+      try {
+        component[i] = SpaceTimeFunction::parse(text->get());
+      } catch (const SpaceTimeExpressionError& error) {
+        reject(key, node, origin,
+               fmt::format("{}: a valid expression in x, y, t: {}", i == 0 ? "x component" : "y component",
+                           one_line(error.what())));
+      }
+    } else if (const auto x = finite_number(element)) {
+      component[i] = SpaceTimeFunction(*x);
+    } else {
+      reject(key, node, origin, key.allowed + " (numbers finite)");
+    }
+  }
+  return BodyForce(component[0], component[1]);
+}
+
 bool checked_flag(const KeyDescriptor& key, const toml::node& node, const Origin& origin) {
   const auto* flag = node.as_boolean();
   if (!flag) reject(key, node, origin, key.allowed);
@@ -744,6 +774,7 @@ CheckedValue checked_value(const KeyDescriptor& key, const toml::node& node, con
     case ValueKind::numbers: return checked_numbers(key, node, origin);
     case ValueKind::points: return checked_points(key, node, origin);
     case ValueKind::flag: return checked_flag(key, node, origin);
+    case ValueKind::force: return checked_force(key, node, origin);
   }
   throw std::logic_error("unhandled ValueKind");
 }
@@ -970,6 +1001,10 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
     if (steady && !implicit)
       origins.fail("time.mode", "\"steady\" needs solver.momentum = \"implicit\" (its pseudo-time steps are far beyond "
                                 "the explicit predictor's stability limit)");
+    if (steady && config.fluid.body_force.depends_on_time())
+      origins.fail("fluid.body_force", fmt::format("{} depends on t, and time.mode = \"steady\" has no physical time "
+                                                   "(its pseudo-time steps are not the flow's)",
+                                                   config.fluid.body_force.describe()));
     if (steady && config.time.steady_tolerance == 0)
       origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
     return;
@@ -980,6 +1015,11 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
   // time.anderson_depth, solver.momentum) do not apply to them.
   config.time.mode = TimeMode::transient;
   config.time.step = TimeStepRule::eq22;
+  if (!config.fluid.body_force.is_constant())
+    origins.fail("fluid.body_force",
+                 fmt::format("{} is a field (depends on x, y or t): solver.method = \"{}\" takes only a constant "
+                             "body force (two numbers); field forces are for \"eisph\"",
+                             config.fluid.body_force.describe(), to_string(method)));
   for (const MeshBoundary& boundary : config.mesh.boundaries)
     if (boundary.kind != MeshBoundaryKind::wall)
       origins.fail("solver.method",

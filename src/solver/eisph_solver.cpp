@@ -53,8 +53,8 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       l_ref_(config.reference.length),
       rho_(config.fluid.rho),
       nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force_x),
-      force_y_(config.fluid.body_force_y) {
+      body_force_(config.fluid.body_force) {
+  body_force_.evaluate(particles_, 0.0, force_x_, force_y_);
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
   dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
   t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
@@ -129,6 +129,13 @@ void EisphSolver::set_pressure_time(double dt_p) {
   if (poisson_.singular()) poisson_.set_compatibility_shift(fluid_rows_ + (dt_p / t_ref_) * wall_rows_);
 }
 
+// F at the particles at time t (a force constant in time stays as evaluated at setup).
+void EisphSolver::update_body_force(double t) {
+  if (!body_force_.depends_on_time() || t == force_time_) return;
+  body_force_.evaluate(particles_, t, force_x_, force_y_);
+  force_time_ = t;
+}
+
 // Explicit predictor (eqs. 18, 19):
 //   u* = u^n + dt [ nu L u^n - div(u^n u^n) + F ]   (stabilised: - dt/rho G p^n)
 void EisphSolver::explicit_predictor() {
@@ -136,8 +143,11 @@ void EisphSolver::explicit_predictor() {
   const Eigen::VectorXd& v = state_.v;
   u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
   v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
-  if (force_x_ != 0.0) u_star_.array() += dt_ * force_x_;
-  if (force_y_ != 0.0) v_star_.array() += dt_ * force_y_;
+  update_body_force(state_.time);  // F at t^n
+  if (!body_force_.is_zero()) {
+    u_star_ += dt_ * force_x_;
+    v_star_ += dt_ * force_y_;
+  }
   if (config_.solver.projection == ProjectionScheme::stabilised) {
     u_star_ -= (dt_ / rho_) * grad_px_;
     v_star_ -= (dt_ / rho_) * grad_py_;
@@ -171,8 +181,11 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
     bu -= (a2 / dt_) * u_prev_;
     bv -= (a2 / dt_) * v_prev_;
   }
-  if (force_x_ != 0.0) bu.array() += force_x_;
-  if (force_y_ != 0.0) bv.array() += force_y_;
+  update_body_force(state_.time + dt_);  // F at t^{n+1}
+  if (!body_force_.is_zero()) {
+    bu += force_x_;
+    bv += force_y_;
+  }
   if (config_.solver.projection == ProjectionScheme::stabilised) {
     bu -= grad_px_ / rho_;
     bv -= grad_py_ / rho_;
@@ -185,12 +198,17 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
 }
 
 double EisphSolver::steady_equation_residual() const {
+  Eigen::VectorXd fx_now, fy_now;  // F at the state's time (a force that depends on t)
+  if (body_force_.depends_on_time() && state_.time != force_time_)
+    body_force_.evaluate(particles_, state_.time, fx_now, fy_now);
+  const Eigen::VectorXd& force_x = fx_now.size() ? fx_now : force_x_;
+  const Eigen::VectorXd& force_y = fy_now.size() ? fy_now : force_y_;
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
   const Eigen::ArrayXd ru = (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
-                             (gradient_.x * state_.p) / rho_).array() + force_x_;
+                             (gradient_.x * state_.p) / rho_ + force_x).array();
   const Eigen::ArrayXd rv = (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
-                             (gradient_.y * state_.p) / rho_).array() + force_y_;
+                             (gradient_.y * state_.p) / rho_ + force_y).array();
   return ((ru.square() + rv.square()).sqrt() * momentum_mask_.array()).maxCoeff() * l_ref_ / (u_ref_ * u_ref_);
 }
 

@@ -44,6 +44,7 @@
 #include "operators/operator_set.hpp"
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
+#include "physics/body_force.hpp"
 #include "solver/anderson_acceleration.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/implicit_momentum.hpp"
@@ -86,6 +87,7 @@ class EisphSolver final : public FlowSolver {
  private:
   double next_time_step() const;
   void set_pressure_time(double dt_p);
+  void update_body_force(double t);
   void explicit_predictor();
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
@@ -109,7 +111,12 @@ class EisphSolver final : public FlowSolver {
   std::unique_ptr<AndersonAcceleration> anderson_;     // steady mode
   ConvectiveTimeStep cfl_step_;                        // time.step = "cfl"
 
-  double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
+  double dt_, u_ref_, l_ref_, rho_, nu_;
+  // The body force F at the particles: evaluated once when it is constant in
+  // time, else at each predictor's time level (update_body_force).
+  BodyForce body_force_;
+  Eigen::VectorXd force_x_, force_y_;
+  double force_time_ = std::numeric_limits<double>::quiet_NaN();  // the time force_x_, force_y_ hold
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
   double t_ref_ = 0;                      // min(0.4 h/U, 0.125 h^2/nu)
   double dt_p_ = -1;                      // the projection's time of the last step

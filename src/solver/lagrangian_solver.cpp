@@ -18,8 +18,8 @@ LagrangianSolver::LagrangianSolver(const CaseConfig& config, DomainTest in_domai
       u_ref_(config.reference.velocity),
       l_ref_(config.reference.length),
       nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force_x),
-      force_y_(config.fluid.body_force_y) {
+      force_x_(config.fluid.body_force.x().constant()),  // the reader refuses a field force for lisph, wcsph
+      force_y_(config.fluid.body_force.y().constant()) {
   if (!(u_ref_ > 0) || !(l_ref_ > 0))
     throw std::invalid_argument(std::string(name) + ": reference velocity and length must be > 0");
   if (!in_domain_) throw std::invalid_argument(std::string(name) + ": no domain test");
