@@ -243,10 +243,11 @@ def main(argv=None):
     if not results:
         return common.no_results("mms")
 
-    columns = ["scheme", "particles", "N", "fluid", "steps", "steady",
+    columns = ["scheme", "set", "N", "fluid", "steps", "steady",
                "l2 u", "ord", "l2 v", "ord", "l2 p", "ord", "max u", "ord", "max v", "ord", "max p", "ord"]
     rows = []
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+    colour_index = 0
     for scheme in schemes:
         for kind in kinds:
             ns = [n for n in resolutions if (scheme, kind, n) in results]
@@ -265,9 +266,11 @@ def main(argv=None):
                         row += [f"{e:.3e}", common.fmt(o, ".2f")]
                 rows.append(row)
                 prev, prev_n = err, n
+            color = f"C{colour_index}"
+            colour_index += 1
             for ax, k in zip(axes, "uvp"):
                 for norm, style in ((0, "-o"), (1, "--s")):
-                    ax.loglog([1.0 / n for n in ns], series[(k, norm)], style,
+                    ax.loglog([1.0 / n for n in ns], series[(k, norm)], style, color=color,
                               label=f"{scheme}, {kind}, {'l2' if norm == 0 else 'max'}")
     for ax, k in zip(axes, "uvp"):
         h = np.array([1.0 / n for n in resolutions])
@@ -289,8 +292,15 @@ def main(argv=None):
         "l2: volume-weighted relative l2 over the fluid particles; max: max |f - f_exact| / max |f_exact|; "
         "p and p_exact each minus its volume-weighted mean. ord: log2 of the error ratio to the previous N.",
         f"Schemes: default = the shipped settings; paper = {' '.join('--set ' + s for s in SCHEMES['paper'])}. "
-        f"Extra --set for every run: {sets}. Steady mode to a residual of {STEADY_TOLERANCE:g}.",
+        f"Extra --set for every run: {sets}. default: steady mode to a residual of {STEADY_TOLERANCE:g}; paper: "
+        "BDF2 time marching to the steady stop of 1e-5.",
     ]
+    missing = [f"{scheme} {kind} N = {n}" for scheme in schemes for kind in kinds for n in resolutions
+               if (scheme, kind, n) not in results]
+    if missing:
+        where = Path(args.out).resolve()
+        where = where.relative_to(common.REPO_ROOT) if where.is_relative_to(common.REPO_ROOT) else where
+        notes.append(f"Not run (no results in {where}): {', '.join(missing)}.")
     written = common.report_table(args.results / f"mms{suffix}", "Manufactured solution: errors and observed orders",
                                   columns, rows, notes)
     return common.report_written(written + [png], failed)
