@@ -80,9 +80,9 @@ TEST_F(BodyForceReader, ExpressionsOfXYAndT) {
 
 TEST_F(BodyForceReader, BadSyntaxAndUnknownNamesAreOneLineNamingTheKey) {
   const std::string text = std::string(box) + "[fluid]\nbody_force = [\"sin(pi*x\", 0]\n";
-  expect_error(text, "body_force", "fluid.body_force", "x component: a valid expression in x, y, t");
+  expect_error(text, "body_force", "fluid.body_force", "its x component is not a valid expression in x, y, t: Missing parenthesis");
   expect_error(std::string(box) + "[fluid]\nbody_force = [0, \"x + z\"]\n", "body_force", "fluid.body_force",
-               "y component: a valid expression in x, y, t: Unexpected token \"z\"");
+               "its y component is not a valid expression in x, y, t: Unexpected token \"z\"");
   expect_error(std::string(box) + "[fluid]\nbody_force = [0, \"nu*x\"]\n", "body_force", "fluid.body_force",
                "Unexpected token \"nu\"");
   expect_error(std::string(box) + "[fluid]\nbody_force = [0, true]\n", "body_force", "fluid.body_force",
@@ -97,7 +97,7 @@ TEST_F(BodyForceReader, BadSyntaxAndUnknownNamesAreOneLineNamingTheKey) {
 TEST_F(BodyForceReader, FieldForcesAreRefusedWhereTheyCannotApply) {
   // The Lagrangian methods take constant forces only.
   const std::string field = std::string(box) + "[fluid]\nbody_force = [\"y\", 0]\n";
-  expect_error(field, "", "fluid.body_force", "solver.method = \"lisph\" takes only a constant body force",
+  expect_error(field, "", "fluid.body_force", "depends on x, y or t, and solver.method = \"lisph\" takes only a constant body force",
                {"solver.method=lisph"});
   expect_error(field, "", "fluid.body_force", "\"wcsph\" takes only a constant", {"solver.method=wcsph"});
   EXPECT_NO_THROW(read_case(write_case(std::string(box) + "[fluid]\nbody_force = [0, -1]\n"), {"solver.method=lisph"}));

@@ -745,8 +745,8 @@ BodyForce checked_force(const KeyDescriptor& key, const toml::node& node, const 
         component[i] = SpaceTimeFunction::parse(text->get());
       } catch (const SpaceTimeExpressionError& error) {
         reject(key, node, origin,
-               fmt::format("{}: a valid expression in x, y, t: {}", i == 0 ? "x component" : "y component",
-                           one_line(error.what())));
+               fmt::format("{}; its {} component is not a valid expression in x, y, t: {}", key.allowed,
+                           i == 0 ? "x" : "y", one_line(error.what())));
       }
     } else if (const auto x = finite_number(element)) {
       component[i] = SpaceTimeFunction(*x);
@@ -1002,9 +1002,8 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
       origins.fail("time.mode", "\"steady\" needs solver.momentum = \"implicit\" (its pseudo-time steps are far beyond "
                                 "the explicit predictor's stability limit)");
     if (steady && config.fluid.body_force.depends_on_time())
-      origins.fail("fluid.body_force", fmt::format("{} depends on t, and time.mode = \"steady\" has no physical time "
-                                                   "(its pseudo-time steps are not the flow's)",
-                                                   config.fluid.body_force.describe()));
+      origins.fail("fluid.body_force", "depends on t, and time.mode = \"steady\" has no physical time "
+                                       "(its pseudo-time steps are not the flow's)");
     if (steady && config.time.steady_tolerance == 0)
       origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
     return;
@@ -1017,9 +1016,9 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
   config.time.step = TimeStepRule::eq22;
   if (!config.fluid.body_force.is_constant())
     origins.fail("fluid.body_force",
-                 fmt::format("{} is a field (depends on x, y or t): solver.method = \"{}\" takes only a constant "
-                             "body force (two numbers); field forces are for \"eisph\"",
-                             config.fluid.body_force.describe(), to_string(method)));
+                 fmt::format("depends on x, y or t, and solver.method = \"{}\" takes only a constant body force "
+                             "(two numbers); field forces are for \"eisph\"",
+                             to_string(method)));
   for (const MeshBoundary& boundary : config.mesh.boundaries)
     if (boundary.kind != MeshBoundaryKind::wall)
       origins.fail("solver.method",
