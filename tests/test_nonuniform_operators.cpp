@@ -215,5 +215,23 @@ TEST(NonUniformLaplacian, HasABoundedGradingErrorThatDoesNotVanish) {
               worst[1], worst[2]);
 }
 
+TEST(NonUniformLaplacian, NormalisedRowsAreExactForTheRadialQuadratic) {
+  // kernel.laplacian_correction = "normalised" scales each row so that
+  // L |x - x_a|^2 = 4 on any set, the graded one included (where the plain
+  // rows are 4-6 % off, previous test). Other quadratics (x^2 - y^2) keep the
+  // grading error: the scaling is one number per row.
+  ParticleSet p = graded_lattice(40, 0.3);
+  CaseConfig::Kernel kernel;
+  kernel.laplacian_correction = LaplacianCorrection::normalised;
+  const SphOperators ops = build_sph_operators(p, kernel, PressureGradient::difference);
+  for (const int a : deep_interior(p)) {
+    const auto ua = static_cast<std::size_t>(a);
+    const Eigen::VectorXd r2 = sample(p, [&](double x, double y) {
+      return (x - p.x[ua]) * (x - p.x[ua]) + (y - p.y[ua]) * (y - p.y[ua]);
+    });
+    EXPECT_NEAR(ops.laplacian.row(a).dot(r2), 4.0, 1e-9) << "a = " << a;
+  }
+}
+
 }  // namespace
 }  // namespace eisph

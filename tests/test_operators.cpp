@@ -232,6 +232,26 @@ TEST_F(OperatorLaplacian, QuadraticFieldCarriesAFixedEtaBias) {
   EXPECT_NEAR(lphi[L.interior.front()] / 6, 1 - 6.22e-3, 1e-5);  // the measured value itself
 }
 
+TEST_F(OperatorLaplacian, NormalisedIsExactForQuadraticsOnEveryRowOfTheLattice) {
+  // Each row scaled by 4 / L|x - x_a|^2: on the lattice every row that carries
+  // equations (walls included: 4 dummy layers fill the 3 dx support) is
+  // point-symmetric, so L (x^2 + 2 y^2) = 6 and L (x y) = 0 exactly, where the
+  // plain Laplacian gives 6 Lambda = 6 (1 - 6.22e-3) (previous test).
+  const auto& L = lat();
+  const SparseMatrix lap = build_laplacian(L.particles, L.pairs, eta_over_h, true);
+  const Eigen::VectorXd quadratic = lap * sample(L.particles, [](double x, double y) { return x * x + 2 * y * y; });
+  const Eigen::VectorXd mixed = lap * sample(L.particles, [](double x, double y) { return x * y - 0.4 * x + y; });
+  std::size_t rows = 0;
+  for (std::size_t a = 0; a < L.particles.size(); ++a) {
+    if (!carries_equations(L.particles.kind[a])) continue;
+    ++rows;
+    const auto e = static_cast<Eigen::Index>(a);
+    EXPECT_NEAR(quadratic[e], 6.0, 1e-10) << "a = " << a;  // round-off as above
+    EXPECT_NEAR(mixed[e], 0.0, 1e-10) << "a = " << a;
+  }
+  EXPECT_EQ(rows, 21u * 21u);
+}
+
 TEST_F(OperatorLaplacian, LinearFieldGivesZero) {
   const auto& L = lat();
   const SparseMatrix lap = build_laplacian(L.particles, L.pairs, eta_over_h);

@@ -685,7 +685,8 @@ class CaseRun {
           {"pressure_stabilisation", config_.solver.pressure_stabilisation},
           {"h_over_dx", config_.kernel.h_over_dx},
           {"eta_over_h", config_.kernel.eta_over_h},
-          {"gradient_correction", to_string(config_.kernel.gradient_correction)}}},
+          {"gradient_correction", to_string(config_.kernel.gradient_correction)},
+          {"laplacian_correction", to_string(config_.kernel.laplacian_correction)}}},
         {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},
         {"peak_memory_mib", peak_memory_mib()},
     };

@@ -75,6 +75,12 @@ enum class PressureGradient {
 // pressure gradient as it is (the paper), or corrected to be exact for linear
 // fields on any distribution (Bonet & Lok 1999; operators/sph_operators.hpp).
 enum class GradientCorrection { none, linear };
+// [kernel] laplacian_correction: the Morris Laplacian as it is (the paper),
+// or each row scaled so that it is exact for |x - x_a|^2 (on a lattice
+// support, full and symmetric, for every quadratic): at h = 1.2 dx the plain
+// sums are 0.6 % low, an error that does not shrink with dx.
+enum class LaplacianCorrection { none, normalised };
+constexpr const char* to_string(LaplacianCorrection l) { return l == LaplacianCorrection::normalised ? "normalised" : "none"; }
 constexpr const char* to_string(GradientCorrection g) { return g == GradientCorrection::linear ? "linear" : "none"; }
 
 // The flow solver (solver.method): the paper's method or one of the two
@@ -212,6 +218,7 @@ struct CaseConfig {
     double h_over_dx = 1.2;   // smoothing length h / dx, in [1, 2]
     double eta_over_h = 0.1;  // eta / h in the Morris and Cummins-Rudman terms, in (0, 1]
     GradientCorrection gradient_correction = GradientCorrection::none;  // of grad W in D and G
+    LaplacianCorrection laplacian_correction = LaplacianCorrection::none;  // of L
   } kernel;
 
   // [time]

@@ -346,6 +346,9 @@ std::vector<KeyDescriptor> make_case_keys() {
       word_key<GradientCorrection>("kernel.gradient_correction",
                                    {{"none", GradientCorrection::none}, {"linear", GradientCorrection::linear}},
                                    member(&C::kernel, &C::Kernel::gradient_correction)),
+      word_key<LaplacianCorrection>("kernel.laplacian_correction",
+                                    {{"none", LaplacianCorrection::none}, {"normalised", LaplacianCorrection::normalised}},
+                                    member(&C::kernel, &C::Kernel::laplacian_correction)),
 
       real_key("time.courant", Interval::left_open(0, 1), member(&C::time, &C::Time::courant)),
       real_key("time.end", Interval::above(0), member(&C::time, &C::Time::end)),

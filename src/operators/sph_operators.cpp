@@ -14,22 +14,24 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 // Builds a matrix row by row: for each equation-carrying particle a and each
 // pair (a, b), `entry(k, b)` returns the coefficients on phi_b (off-diagonal)
 // and the one added to phi_a (diagonal).
+// Row a scaled by row_scale[a] when given.
 template <class PairCoefficients>
 SparseMatrix assemble(const ParticleSet& particles, const NeighbourPairs& pairs,
-                      PairCoefficients coefficients) {
+                      PairCoefficients coefficients, const std::vector<double>* row_scale = nullptr) {
   const auto n = static_cast<Eigen::Index>(particles.size());
   Triplets triplets;
   triplets.reserve(pairs.size() + particles.size());
   for (std::size_t a = 0; a < particles.size(); ++a) {
     if (!carries_equations(particles.kind[a])) continue;
     double diagonal = 0;
+    const double scale = row_scale ? (*row_scale)[a] : 1.0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
       const int b = pairs.neighbour[k];
       const auto [off, diag] = coefficients(k, static_cast<std::size_t>(b));
-      triplets.emplace_back(static_cast<int>(a), b, off);
+      triplets.emplace_back(static_cast<int>(a), b, scale * off);
       diagonal += diag;
     }
-    triplets.emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal);
+    triplets.emplace_back(static_cast<int>(a), static_cast<int>(a), scale * diagonal);
   }
   SparseMatrix m(n, n);
   m.setFromTriplets(triplets.begin(), triplets.end());
@@ -71,15 +73,31 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
   return build_divergence(particles, pairs);
 }
 
-SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h) {
+SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
+                             bool normalised) {
   const auto& V = particles.volume;
-  return assemble(particles, pairs, [&](std::size_t k, std::size_t b) {
+  std::vector<double> scale(particles.size(), 1.0);
+  const auto coefficient = [&](std::size_t k, std::size_t b) {
     // x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0
     const double eta = eta_over_h * pairs.h[k];
     const double xdotg = pairs.rx[k] * pairs.gx[k] + pairs.ry[k] * pairs.gy[k];
-    const double c = 2.0 * V[b] * xdotg / (pairs.r[k] * pairs.r[k] + eta * eta);
-    return Coefficients{-c, c};
-  });
+    return 2.0 * V[b] * xdotg / (pairs.r[k] * pairs.r[k] + eta * eta);
+  };
+  if (normalised)
+    for (std::size_t a = 0; a < particles.size(); ++a) {
+      if (!carries_equations(particles.kind[a])) continue;
+      double moment = 0;  // (L |x - x_a|^2)_a = -sum_b c_ab r_ab^2
+      for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k)
+        moment -= coefficient(k, static_cast<std::size_t>(pairs.neighbour[k])) * pairs.r[k] * pairs.r[k];
+      if (moment > 0) scale[a] = 4.0 / moment;
+    }
+  return assemble(
+      particles, pairs,
+      [&](std::size_t k, std::size_t b) {
+        const double c = coefficient(k, b);
+        return Coefficients{-c, c};
+      },
+      normalised ? &scale : nullptr);
 }
 
 void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pairs, double h_over_dx) {

@@ -43,7 +43,11 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 // with eta_ab = eta_over_h h_ab. Viscous term: nu * L. Pressure Laplacian: L
 // (lap p = rho/dt div u*). Built from the kernel's own gradients: call it
 // before correct_kernel_gradients().
-SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h);
+// normalised: each row a scaled by 4 / sum_b c_ab r_ab^2, so that
+// L |x - x_a|^2 = 4 = lap |x - x_a|^2 exactly (on a full symmetric support,
+// a lattice's, L is then exact for every quadratic).
+SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
+                             bool normalised = false);
 
 // Particle volumes of a non-uniform distribution, eq. 23:
 //   V_a = 1 / sum_b W_ab    (b over the neighbours and a itself, W_aa = W(0, h_a))

@@ -256,8 +256,11 @@ void EisphSolver::refresh_wall_pressure() {
   state_.p = boundary_.pressure_prolongation() * (boundary_.unknown_rows() * state_.p) + boundary_.pressure_offset();
   Eigen::VectorXd gx = rho_ * (nu_ * (wall_laplacian_ * state_.u));
   Eigen::VectorXd gy = rho_ * (nu_ * (wall_laplacian_ * state_.v));
-  gx.array() += rho_ * force_x_;
-  gy.array() += rho_ * force_y_;
+  const auto& links = boundary_.neumann_links();
+  for (std::size_t k = 0; k < links.size(); ++k) {  // F at the last time it was evaluated
+    gx[static_cast<Eigen::Index>(k)] += rho_ * force_x_[links[k]];
+    gy[static_cast<Eigen::Index>(k)] += rho_ * force_y_[links[k]];
+  }
   boundary_.add_wall_pressure(state_.p, gx, gy);
 }
 
@@ -281,7 +284,7 @@ void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result
   }
   accepted_residual_ = residual;
   // The pressure change of the step, as a rate: zero at the fixed point.
-  const double pressure_rate = q_all_.cwiseAbs().maxCoeff() / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
+  const double pressure_rate = pressure_change_ / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
   result.steady_residual = std::max(residual, pressure_rate);
 }
 
@@ -341,8 +344,14 @@ StepResult EisphSolver::take_step(double max_dt) {
   dt_prev_ = dt_;
   state_.u = std::move(u_new);
   state_.v = std::move(v_new);
-  if (stabilised) state_.p += q_all_;          // p^n already holds p_fixed
-  else state_.p = q_all_ + boundary_.pressure_offset();
+  if (stabilised) {
+    state_.p += q_all_;  // p^n already holds p_fixed
+    pressure_change_ = q_all_.cwiseAbs().maxCoeff();
+  } else {
+    Eigen::VectorXd p_new = q_all_ + boundary_.pressure_offset();
+    pressure_change_ = (p_new - state_.p).cwiseAbs().maxCoeff();
+    state_.p = std::move(p_new);
+  }
   state_.time += dt_;
   ++state_.step;
   refresh_wall_pressure();

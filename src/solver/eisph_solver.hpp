@@ -121,6 +121,7 @@ class EisphSolver final : public FlowSolver {
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
   double t_ref_ = 0;                      // min(0.4 h/U, 0.125 h^2/nu)
   double dt_p_ = -1;                      // the projection's time of the last step
+  double pressure_change_ = 0;            // max |p^{n+1} - p^n| of the last step (steady mode's stop)
   double dt_prev_ = 0;                    // the step before (BDF2)
   double dt_eq22_ = 0;                    // eq. 22's step
   double dt_planned_ = 0;                 // the last step the CFL rule asked for (before landing on an output time)
