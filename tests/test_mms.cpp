@@ -110,5 +110,24 @@ TEST(ManufacturedSolution, LatticeBoxErrorsStayBelowTheBaseline) {
   }
 }
 
+// The consistent boundary and operator set (quadratic velocity dummies,
+// Neumann wall pressure, normalised Laplacian, corrected gradient; README,
+// "Second-order pressure") converges at second order in u, v and p, in l2
+// and max: measured orders from N = 20 to 40 of 1.98 (u, v l2), 2.00 (max),
+// 2.17 (p l2) and 2.15 (p max), and 1.99-2.06 from 40 to 80
+// (validation/results/mms.md). Bound 1.8, the target.
+TEST(ManufacturedSolution, ConsistentSchemeIsSecondOrderOnTheLattice) {
+  const std::vector<std::string> consistent = {"solver.dummy_velocity=quadratic", "solver.wall_pressure=neumann",
+                                               "kernel.laplacian_correction=normalised",
+                                               "kernel.gradient_correction=linear"};
+  const MmsErrors coarse = run_mms(20, consistent), fine = run_mms(40, consistent);
+  const char* names[] = {"u", "v", "p"};
+  for (int f = 0; f < 3; ++f) {
+    SCOPED_TRACE(names[f]);
+    EXPECT_GT(std::log2(coarse.l2[f] / fine.l2[f]), 1.8);
+    EXPECT_GT(std::log2(coarse.max[f] / fine.max[f]), 1.8);
+  }
+}
+
 }  // namespace
 }  // namespace eisph
