@@ -26,7 +26,10 @@ namespace {
 using testing::replaced;
 
 // The shedding channel (cases/cylinder/shedding_re100.toml) at dx = 0.02:
-// 10 D x 5 D, D = 0.1, Re_D = 100, spin "SPIN", end time END.
+// 10 D x 5 D, D = 0.1, Re_D = 100, spin "SPIN", end time END. The mirror wall
+// rule: with 5 particles across the body the quadratic rule's second points
+// reach two radii out and the spin's lift at t = 0.5 s comes out +0.10; at
+// dx = 0.01 both rules give the Magnus sign (Cl -0.57 mirror, -0.41 quadratic).
 constexpr const char* coarse = R"toml([geometry]
 dx = 0.02
 x_max = 1.0
@@ -53,6 +56,8 @@ nu = 2e-4
 mode = "transient"
 end = END
 steady_tolerance = 0
+[solver]
+dummy_velocity = "mirror"
 [output]
 log_every = 1000
 )toml";
