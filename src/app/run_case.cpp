@@ -232,11 +232,13 @@ class CaseRun {
         solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(),
         c.solver.method == SolverMethod::lisph ? to_string(c.solver.lisph_pressure_solver) : to_string(c.solver.pressure_solver),
         solver_.poisson_setup_seconds()));
-    progress.message(fmt::format("  projection {}, dummy velocity rule {}, outlet pressure {}; pressure level: {}; writing to {}",
+    progress.message(fmt::format("  projection {}, dummy velocity rule {}, wall pressure {}, outlet pressure {}; pressure level: {}; writing to {}",
                                  c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
                                  : c.solver.method == SolverMethod::lisph ? "nonincremental (Cummins & Rudman)"
                                                                           : (c.solver.wcsph_scheme == WcsphScheme::tvf ? "none (wcsph: transport-velocity formulation, p = rho0 c^2 (rho/rho0 - 1))" : "none (wcsph: Tait equation)"),
-                                 to_string(c.solver.dummy_velocity), to_string(c.solver.outlet_pressure),
+                                 to_string(c.solver.dummy_velocity),
+                                 c.solver.method == SolverMethod::eisph ? to_string(c.solver.wall_pressure) : "copy",
+                                 to_string(c.solver.outlet_pressure),
                                  c.solver.method == SolverMethod::wcsph ? "equation of state, p = 0 at rho0"
                                  : solver_.pressure_singular()          ? "zero mean (closed domain)"
                                                                         : "set by the outlet",
@@ -725,6 +727,7 @@ class CaseRun {
         {"scheme",
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
+          {"wall_pressure", config_.solver.method == SolverMethod::eisph ? to_string(config_.solver.wall_pressure) : "copy"},
           {"outlet_pressure", to_string(config_.solver.outlet_pressure)},
           {"pressure_gradient", to_string(config_.solver.pressure_gradient)},
           {"mirror_points_interpolated", solver_.interpolated_mirror_points()},
@@ -741,7 +744,8 @@ class CaseRun {
           {"pressure_stabilisation", config_.solver.pressure_stabilisation},
           {"h_over_dx", config_.kernel.h_over_dx},
           {"eta_over_h", config_.kernel.eta_over_h},
-          {"gradient_correction", to_string(config_.kernel.gradient_correction)}}},
+          {"gradient_correction", to_string(config_.kernel.gradient_correction)},
+          {"laplacian_correction", to_string(config_.kernel.laplacian_correction)}}},
         {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},
         {"peak_memory_mib", peak_memory_mib()},
     };

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case/geometry_spec.hpp"
+#include "physics/body_force.hpp"
 
 namespace eisph {
 
@@ -16,8 +17,19 @@ namespace eisph {
 enum class DummyVelocityRule {
   copy,    // u_dummy = u_wall (the paper's rule; first order at walls)
   mirror,  // u_dummy = 2 u_wall - u(mirror point), the mirror point being
-           // 2 x_link - x_dummy (second order at flat walls); default
+           // 2 x_link - x_dummy: the odd reflection, off by d^2 u_nn
+  quadratic,  // u_dummy = 3 u_wall - 3 u(x_m) + u(x_2m), x_2m = 3 x_link - 2 x_dummy:
+              // the quadratic through the wall and two points along the normal,
+              // so that the Laplacian next to the wall is consistent (default)
 };
+
+// What the dummies outside walls and inlets hold for the pressure.
+enum class WallPressure {
+  copy,     // p_dummy = p_wall (the paper's): dp/dn = 0, first order
+  neumann,  // p_dummy = p(x_m) - (x_m - x_dummy) . grad p_wall, grad p_wall from the
+            // momentum equation at the wall, rho (nu lap u + F) (boundary/boundary_conditions.hpp)
+};
+constexpr const char* to_string(WallPressure w) { return w == WallPressure::neumann ? "neumann" : "copy"; }
 
 // Fractional-step variant.
 enum class ProjectionScheme {
@@ -76,6 +88,12 @@ enum class PressureGradient {
 // pressure gradient as it is (the paper), or corrected to be exact for linear
 // fields on any distribution (Bonet & Lok 1999; operators/sph_operators.hpp).
 enum class GradientCorrection { none, linear };
+// [kernel] laplacian_correction: the Morris Laplacian as it is (the paper),
+// or each row scaled so that it is exact for |x - x_a|^2 (on a lattice
+// support, full and symmetric, for every quadratic): at h = 1.2 dx the plain
+// sums are 0.6 % low, an error that does not shrink with dx.
+enum class LaplacianCorrection { none, normalised };
+constexpr const char* to_string(LaplacianCorrection l) { return l == LaplacianCorrection::normalised ? "normalised" : "none"; }
 constexpr const char* to_string(GradientCorrection g) { return g == GradientCorrection::linear ? "linear" : "none"; }
 
 // The flow solver (solver.method): the paper's method or one of the two
@@ -87,7 +105,9 @@ enum class SolverMethod {
 };
 
 // The case-file words of the choices above (the reader accepts exactly these).
-constexpr const char* to_string(DummyVelocityRule r) { return r == DummyVelocityRule::mirror ? "mirror" : "copy"; }
+constexpr const char* to_string(DummyVelocityRule r) {
+  return r == DummyVelocityRule::mirror ? "mirror" : r == DummyVelocityRule::quadratic ? "quadratic" : "copy";
+}
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
 }
@@ -203,7 +223,9 @@ struct CaseConfig {
   struct Fluid {
     double rho = 1.0;   // density (kg/m^3), > 0
     double nu = 0.01;   // kinematic viscosity (m^2/s), > 0
-    double body_force_x = 0, body_force_y = 0;  // F per unit mass (m/s^2), any
+    // F per unit mass (m/s^2): two numbers, or expressions of x, y, t
+    // (physics/body_force.hpp); none by default.
+    BodyForce body_force;
   } fluid;
 
   // [kernel]
@@ -211,6 +233,7 @@ struct CaseConfig {
     double h_over_dx = 1.2;   // smoothing length h / dx, in [1, 2]
     double eta_over_h = 0.1;  // eta / h in the Morris and Cummins-Rudman terms, in (0, 1]
     GradientCorrection gradient_correction = GradientCorrection::none;  // of grad W in D and G
+    LaplacianCorrection laplacian_correction = LaplacianCorrection::none;  // of L
   } kernel;
 
   // [time]
@@ -249,9 +272,10 @@ struct CaseConfig {
     // (Mach <= 0.1, density variations ~ 1 %); not in the file: 10 U_ref
     double sound_speed = 0;
     ProjectionScheme projection = ProjectionScheme::stabilised;
-    DummyVelocityRule dummy_velocity = DummyVelocityRule::mirror;
+    DummyVelocityRule dummy_velocity = DummyVelocityRule::quadratic;
     PressureSolver pressure_solver = PressureSolver::direct;
     OutletPressure outlet_pressure = OutletPressure::extrapolate;
+    WallPressure wall_pressure = WallPressure::copy;  // eisph with the stabilised projection only
     PressureGradient pressure_gradient = PressureGradient::difference;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...

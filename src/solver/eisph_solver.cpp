@@ -46,15 +46,16 @@ EisphSolver::EisphSolver(const CaseConfig& config)
       particles_(make_case_particles(config)),
       kernel_(config.kernel.h_over_dx * particles_.dx),
       operators_(build_sph_operators(particles_, config.kernel, config.solver.pressure_gradient)),
-      boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h()),
+      boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h(),
+                config.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, config.solver)),
       cfl_step_(particles_, config.reference.velocity, cfl_options(config)),
       u_ref_(config.reference.velocity),
       l_ref_(config.reference.length),
       rho_(config.fluid.rho),
       nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force_x),
-      force_y_(config.fluid.body_force_y) {
+      body_force_(config.fluid.body_force) {
+  body_force_.evaluate(particles_, 0.0, force_x_, force_y_);
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
   dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
   t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
@@ -86,6 +87,16 @@ EisphSolver::EisphSolver(const CaseConfig& config)
   state_.v = Eigen::VectorXd::Zero(n);
   state_.p = boundary_.pressure_offset();        // outlets at their pressure, the rest 0
   boundary_.apply_velocity(state_.u, state_.v);  // fluid at rest; walls and inlets moving from t = 0
+  if (!boundary_.neumann_links().empty()) {
+    // The Laplacian's rows at the Neumann rule's wall and inlet particles.
+    std::vector<Eigen::Triplet<double>> select;
+    const auto& links = boundary_.neumann_links();
+    for (std::size_t k = 0; k < links.size(); ++k) select.emplace_back(static_cast<int>(k), links[k], 1.0);
+    SparseMatrix rows(static_cast<Eigen::Index>(links.size()), n);
+    rows.setFromTriplets(select.begin(), select.end());
+    wall_laplacian_ = rows * laplacian_;
+  }
+  refresh_wall_pressure();
   fixed_source_ = boundary_.unknown_rows() * (laplacian_ * boundary_.pressure_offset());
   const auto& unknowns = boundary_.unknown_particles();
   wall_rows_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
@@ -114,6 +125,7 @@ void EisphSolver::set_state(FlowState state) {
   if (state.u.size() != state_.u.size() || state.v.size() != state_.u.size() || state.p.size() != state_.u.size())
     throw std::invalid_argument("EisphSolver::set_state: field sizes do not match the particles");
   state_ = std::move(state);
+  refresh_wall_pressure();
   u_prev_.resize(0);  // a restart starts BDF2 again with one backward-Euler step
   v_prev_.resize(0);
   dt_planned_ = 0;
@@ -161,6 +173,13 @@ void EisphSolver::set_pressure_time(double dt_p) {
   if (poisson_.singular()) poisson_.set_compatibility_shift(fluid_rows_ + (dt_p / t_ref_) * wall_rows_);
 }
 
+// F at the particles at time t (a force constant in time stays as evaluated at setup).
+void EisphSolver::update_body_force(double t) {
+  if (!body_force_.depends_on_time() || t == force_time_) return;
+  body_force_.evaluate(particles_, t, force_x_, force_y_);
+  force_time_ = t;
+}
+
 // Explicit predictor (eqs. 18, 19):
 //   u* = u^n + dt [ nu L u^n - div(u^n u^n) + F ]   (stabilised: - dt/rho G p^n)
 void EisphSolver::explicit_predictor() {
@@ -168,8 +187,11 @@ void EisphSolver::explicit_predictor() {
   const Eigen::VectorXd& v = state_.v;
   u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
   v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
-  if (force_x_ != 0.0) u_star_.array() += dt_ * force_x_;
-  if (force_y_ != 0.0) v_star_.array() += dt_ * force_y_;
+  update_body_force(state_.time);  // F at t^n
+  if (!body_force_.is_zero()) {
+    u_star_ += dt_ * force_x_;
+    v_star_ += dt_ * force_y_;
+  }
   if (config_.solver.projection == ProjectionScheme::stabilised) {
     u_star_ -= (dt_ / rho_) * grad_px_;
     v_star_ -= (dt_ / rho_) * grad_py_;
@@ -203,8 +225,11 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
     bu -= (a2 / dt_) * u_prev_;
     bv -= (a2 / dt_) * v_prev_;
   }
-  if (force_x_ != 0.0) bu.array() += force_x_;
-  if (force_y_ != 0.0) bv.array() += force_y_;
+  update_body_force(state_.time + dt_);  // F at t^{n+1}
+  if (!body_force_.is_zero()) {
+    bu += force_x_;
+    bv += force_y_;
+  }
   if (config_.solver.projection == ProjectionScheme::stabilised) {
     bu -= grad_px_ / rho_;
     bv -= grad_py_ / rho_;
@@ -217,12 +242,17 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
 }
 
 double EisphSolver::steady_equation_residual() const {
+  Eigen::VectorXd fx_now, fy_now;  // F at the state's time (a force that depends on t)
+  if (body_force_.depends_on_time() && state_.time != force_time_)
+    body_force_.evaluate(particles_, state_.time, fx_now, fy_now);
+  const Eigen::VectorXd& force_x = fx_now.size() ? fx_now : force_x_;
+  const Eigen::VectorXd& force_y = fy_now.size() ? fy_now : force_y_;
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
   const Eigen::ArrayXd ru = (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
-                             (gradient_.x * state_.p) / rho_).array() + force_x_;
+                             (gradient_.x * state_.p) / rho_ + force_x).array();
   const Eigen::ArrayXd rv = (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
-                             (gradient_.y * state_.p) / rho_).array() + force_y_;
+                             (gradient_.y * state_.p) / rho_ + force_y).array();
   return ((ru.square() + rv.square()).sqrt() * momentum_mask_.array()).maxCoeff() * l_ref_ / (u_ref_ * u_ref_);
 }
 
@@ -247,6 +277,23 @@ void EisphSolver::unpack_state(const Eigen::VectorXd& x) {
   state_.u = E * x.head(m) + boundary_.velocity_offset_u();
   state_.v = E * x.segment(m, m) + boundary_.velocity_offset_v();
   state_.p = boundary_.pressure_prolongation() * x.tail(x.size() - 2 * m) + boundary_.pressure_offset();
+  refresh_wall_pressure();
+}
+
+// The Neumann wall pressure rule: the dummies of walls and inlets from the
+// current unknowns and the wall pressure gradient of the current velocity,
+//   p = P S p + p_fixed,  p_d += -(x_m - x_d) . rho (nu L u + F)_l
+void EisphSolver::refresh_wall_pressure() {
+  if (boundary_.neumann_links().empty()) return;
+  state_.p = boundary_.pressure_prolongation() * (boundary_.unknown_rows() * state_.p) + boundary_.pressure_offset();
+  Eigen::VectorXd gx = rho_ * (nu_ * (wall_laplacian_ * state_.u));
+  Eigen::VectorXd gy = rho_ * (nu_ * (wall_laplacian_ * state_.v));
+  const auto& links = boundary_.neumann_links();
+  for (std::size_t k = 0; k < links.size(); ++k) {  // F at the last time it was evaluated
+    gx[static_cast<Eigen::Index>(k)] += rho_ * force_x_[links[k]];
+    gy[static_cast<Eigen::Index>(k)] += rho_ * force_y_[links[k]];
+  }
+  boundary_.add_wall_pressure(state_.p, gx, gy);
 }
 
 // Steady mode, after the plain step: the Anderson-accelerated state from
@@ -269,7 +316,7 @@ void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result
   }
   accepted_residual_ = residual;
   // The pressure change of the step, as a rate: zero at the fixed point.
-  const double pressure_rate = q_all_.cwiseAbs().maxCoeff() / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
+  const double pressure_rate = pressure_change_ / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
   result.steady_residual = std::max(residual, pressure_rate);
 }
 
@@ -330,10 +377,17 @@ StepResult EisphSolver::take_step(double max_dt) {
   dt_prev_ = dt_;
   state_.u = std::move(u_new);
   state_.v = std::move(v_new);
-  if (stabilised) state_.p += q_all_;          // p^n already holds p_fixed
-  else state_.p = q_all_ + boundary_.pressure_offset();
+  if (stabilised) {
+    state_.p += q_all_;  // p^n already holds p_fixed
+    pressure_change_ = q_all_.cwiseAbs().maxCoeff();
+  } else {
+    Eigen::VectorXd p_new = q_all_ + boundary_.pressure_offset();
+    pressure_change_ = (p_new - state_.p).cwiseAbs().maxCoeff();
+    state_.p = std::move(p_new);
+  }
   state_.time += dt_;
   ++state_.step;
+  refresh_wall_pressure();
   if (steady_mode) accelerate(x_before, result);
   result.max_speed = ((state_.u.array().square() + state_.v.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
   result.dt = dt_;

@@ -44,6 +44,7 @@
 #include "operators/operator_set.hpp"
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
+#include "physics/body_force.hpp"
 #include "solver/anderson_acceleration.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/implicit_momentum.hpp"
@@ -86,6 +87,7 @@ class EisphSolver final : public FlowSolver {
  private:
   double next_time_step() const;
   void set_pressure_time(double dt_p);
+  void update_body_force(double t);
   void explicit_predictor();
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
@@ -93,6 +95,7 @@ class EisphSolver final : public FlowSolver {
   void set_body_spin(double time);
   Eigen::VectorXd pack_state() const;
   void unpack_state(const Eigen::VectorXd& x);
+  void refresh_wall_pressure();
 
   // First member, so that setup_seconds() covers the whole construction.
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
@@ -120,10 +123,16 @@ class EisphSolver final : public FlowSolver {
   };
   std::vector<BodySpin> spins_;
 
-  double dt_, u_ref_, l_ref_, rho_, nu_, force_x_, force_y_;
+  double dt_, u_ref_, l_ref_, rho_, nu_;
+  // The body force F at the particles: evaluated once when it is constant in
+  // time, else at each predictor's time level (update_body_force).
+  BodyForce body_force_;
+  Eigen::VectorXd force_x_, force_y_;
+  double force_time_ = std::numeric_limits<double>::quiet_NaN();  // the time force_x_, force_y_ hold
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
   double t_ref_ = 0;                      // min(0.4 h/U, 0.125 h^2/nu)
   double dt_p_ = -1;                      // the projection's time of the last step
+  double pressure_change_ = 0;            // max |p^{n+1} - p^n| of the last step (steady mode's stop)
   double dt_prev_ = 0;                    // the step before (BDF2)
   double dt_eq22_ = 0;                    // eq. 22's step
   double dt_planned_ = 0;                 // the last step the CFL rule asked for (before landing on an output time)
@@ -132,6 +141,7 @@ class EisphSolver final : public FlowSolver {
   Eigen::VectorXd u_prev_, v_prev_;       // u^{n-1} (BDF2)
   Eigen::VectorXd fluid_rows_, wall_rows_;  // 1 on the pressure unknowns that are fluid / boundary particles
   Eigen::VectorXd momentum_mask_;         // 1 on the particles whose velocity the momentum equation gives (fluid, outlet)
+  SparseMatrix wall_laplacian_;           // solver.wall_pressure = "neumann": L's rows at boundary_.neumann_links()
   Eigen::VectorXd fixed_source_;          // S L p_fixed: the outlet pressures' share of A p (paper projection)
   FlowState state_;
   PhaseTimes times_;
