@@ -23,6 +23,21 @@ TEST_F(CaseReaderMethod, MethodWordsAreReadAndEisphIsTheDefault) {
   EXPECT_EQ(read_case(write_case(""), {"solver.method=wcsph"}).solver.method, SolverMethod::wcsph);
 }
 
+TEST_F(CaseReaderMethod, LagrangianMethodsTakeTheMirrorRuleForQuadratic) {
+  const auto file = write_case("[solver]\ndummy_velocity = \"quadratic\"\nwall_pressure = \"neumann\"\n");
+  const CaseConfig eisph = read_case(file);
+  EXPECT_EQ(eisph.solver.dummy_velocity, DummyVelocityRule::quadratic);
+  EXPECT_EQ(eisph.solver.wall_pressure, WallPressure::neumann);
+  for (const char* method : {"solver.method=lisph", "solver.method=wcsph"}) {
+    const CaseConfig c = read_case(file, {method});
+    EXPECT_EQ(c.solver.dummy_velocity, DummyVelocityRule::mirror) << method;
+    EXPECT_EQ(c.solver.wall_pressure, WallPressure::copy) << method;
+  }
+  // An explicit copy rule stays what it is.
+  EXPECT_EQ(read_case(write_case("[solver]\ndummy_velocity = \"copy\"\n"), {"solver.method=lisph"}).solver.dummy_velocity,
+            DummyVelocityRule::copy);
+}
+
 TEST_F(CaseReaderMethod, UnknownMethodIsOneLineNamingTheKey) {
   expect_error("[solver]\nmethod = \"sph\"\n", "method", "solver.method", "\"lisph\"");
 }
