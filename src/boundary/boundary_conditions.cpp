@@ -176,7 +176,6 @@ BoundaryConditions::BoundaryConditions(const ParticleSet& particles, DummyVeloci
     }
     pressure_offset_[d] = base;
   };
-  std::vector<int> neumann_link_of;  // per Neumann dummy, its link's index in neumann_link_
   std::vector<int> link_slot(n, -1);
   for (std::size_t k = 0; k < dummy_.size(); ++k) {
     const int d = dummy_[k];
