@@ -86,10 +86,13 @@ def main(argv=None):
     if not runs:
         return common.no_results("grid study")
 
-    columns = ["Re", "N", "particles", "steps", "wall s", "l2 u FV", "order", "l2 v FV", "order", "l2 p FV", "order"]
+    columns = ["Re", "N", "particles", "steps", "steady", "wall s", "l2 u FV", "order", "l2 v FV", "order", "l2 p FV",
+               "order"]
     rows, scalar_rows, errors_of = [], [], {}
     for re in REYNOLDS:
+        # Only runs that reached the steady state enter the orders and extrapolations.
         ns = [n for n in RESOLUTIONS if f"re{re}_n{n}" in runs]
+        unsteady = [n for n in ns if not runs[f"re{re}_n{n}"][0].get("steady")]
         prev = None
         for n in ns:
             summary, profiles = runs[f"re{re}_n{n}"]
@@ -98,19 +101,23 @@ def main(argv=None):
             orders = []
             for q in ("fv_u", "fv_v", "fv_p"):
                 orders.append(common.fmt(np.log(errors_of[(re, prev)][q] / e[q]) / np.log(n / prev), ".2f")
-                              if prev else "-")
+                              if prev and prev not in unsteady and n not in unsteady else "-")
             rows.append([str(re), str(n), common.fmt(summary.get("particles", {}).get("total")),
-                         common.fmt(summary.get("steps")), common.fmt(summary.get("wall_seconds"), ".1f"),
+                         common.fmt(summary.get("steps")), common.fmt(summary.get("steady")),
+                         common.fmt(summary.get("wall_seconds"), ".1f"),
                          common.fmt(e["fv_u"], ".4f"), orders[0], common.fmt(e["fv_v"], ".4f"), orders[1],
                          common.fmt(e["fv_p"], ".4f"), orders[2]])
             prev = n
         fv = scalars({"u": refs[re]["fv_u"], "v": refs[re]["fv_v"], "p": refs[re]["fv_p"]})
         values = {n: scalars(runs[f"re{re}_n{n}"][1]) for n in ns}
+        ns = [n for n in ns if n not in unsteady]
         for name in ("u_min", "v_max", "v_min", "p_0.1"):
             f = [values[n][name] for n in ns]
             q = apparent_order(ns[-3:], f[-3:]) if len(ns) >= 3 else None
             extrapolated = richardson(ns[-2], ns[-1], f[-2], f[-1], q) if q else None
-            scalar_rows.append([str(re), name] + [f"{v:.5f}" for v in f] + ["-"] * (len(RESOLUTIONS) - len(f)) +
+            if not f:
+                continue
+            scalar_rows.append([str(re), name] + [f"{values[n][name]:.5f}" if n in ns else "-" for n in RESOLUTIONS] +
                                [common.fmt(q, ".2f"), common.fmt(extrapolated, ".5f"), f"{fv[name]:.5f}",
                                 common.fmt(abs(f[-1] - fv[name]) / abs(fv[name]) if fv[name] else None, ".2e")])
     scalar_columns = ["Re", "quantity"] + [f"N = {n}" for n in RESOLUTIONS] + [
