@@ -92,6 +92,15 @@ TEST_F(CaseReaderTypes, EveryEnumWordIsRead) {
   EXPECT_EQ(read_case(file, {"cavity.lid_corners=wall"}).cavity.lid_corners, LidCorners::wall);
 }
 
+TEST_F(CaseReaderTypes, SteadyModeNeedsTheStabilisedProjection) {
+  // The nonincremental projection's fixed point depends on dt (README, Method
+  // choices): the steady mode ran 20,000 steps at a residual of 3-8 without stopping.
+  const std::string message =
+      error_of(write_case("[time]\nmode = \"steady\"\n[solver]\nprojection = \"nonincremental\"\n"));
+  EXPECT_CONTAINS(message, "time.mode");
+  EXPECT_CONTAINS(message, "stabilised");
+}
+
 TEST_F(CaseReaderTypes, NeumannWallPressureNeedsTheStabilisedProjection) {
   const std::string message =
       error_of(write_case("[solver]\nprojection = \"nonincremental\"\nwall_pressure = \"neumann\"\n"));

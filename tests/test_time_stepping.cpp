@@ -297,3 +297,4 @@ TEST(SteadyMode, ReachesTheStateTimeMarchingTendsTo) {
 
 }  // namespace
 }  // namespace eisph
+

@@ -1067,6 +1067,10 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
     if (steady && config.fluid.body_force.depends_on_time())
       origins.fail("fluid.body_force", "depends on t, and time.mode = \"steady\" has no physical time "
                                        "(its pseudo-time steps are not the flow's)");
+    if (steady && config.solver.projection != ProjectionScheme::stabilised)
+      origins.fail("time.mode", "\"steady\" needs solver.projection = \"stabilised\" (the nonincremental "
+                                "projection's steady state moves with dt, so its pseudo-time steps have no fixed "
+                                "point to stop at: run it with time.mode = \"transient\")");
     if (steady && config.time.steady_tolerance == 0)
       origins.fail("time.steady_tolerance", "must be > 0 with time.mode = \"steady\" (it is what stops the run)");
     if (config.solver.wall_pressure == WallPressure::neumann &&
