@@ -5,13 +5,17 @@
 # Re = 100 cavities to steady state, the long Lagrangian cavities: 30-60 s
 # each under the sanitizers; the Release run covers them, and their code paths
 # are in the short cavity tests). gmsh's own leak is suppressed (lsan.supp).
+# The sanitizer build is -O1 -g1 (line tables, for the reports' stack traces):
+# its compile costs half the CPU of RelWithDebInfo's -O2 -g (poisson_solver.cpp
+# 49 s against 91 s), and the build is most of this script's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup.sh
 ctest --test-dir build --output-on-failure -j2
 
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)" --target eisph_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
