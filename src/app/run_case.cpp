@@ -99,10 +99,11 @@ struct LineProbe {
   }
 };
 
-// Where the fluid is and which groups are bodies: from [geometry] (or
-// [cavity]), or from the mesh of a [mesh] case (read again: the solver keeps
-// only its particles).
+// The case's particles, made once here for the solver, where the fluid is
+// and which groups are bodies: from [geometry] (or [cavity]), or from the
+// mesh of a [mesh] case.
 struct Domain {
+  ParticleSet particles;  // moved into the solver
   std::function<bool(double, double)> in_fluid;  // points on the boundary count as in
   std::vector<std::string> bodies;
   MeshDomain mesh;
@@ -136,8 +137,9 @@ Domain make_domain(const CaseConfig& config) {
     MeshDistribution distribution = make_mesh_distribution(config.mesh);
     announce_run_size(config, &distribution.particles);
     d.mesh = std::move(distribution.domain);
+    d.particles = std::move(distribution.particles);
     d.is_mesh = true;
-    const double tolerance = 1e-9 * distribution.particles.dx;
+    const double tolerance = 1e-9 * d.particles.dx;
     d.in_fluid = [mesh = d.mesh, tolerance](double x, double y) { return mesh.in_fluid(x, y, tolerance); };
     for (const auto& body : distribution.bodies) d.bodies.push_back(body.name);
     // A mesh case's profile lines are checked here, once the domain is known
@@ -152,6 +154,7 @@ Domain make_domain(const CaseConfig& config) {
   } else {
     announce_run_size(config, nullptr);
     const ChannelGeometry& g = config.geometry;
+    d.particles = make_channel(g);
     d.in_fluid = [&g](double x, double y) { return in_fluid(g, x, y, 1e-9 * g.dx); };
     for (const auto& body : g.bodies) d.bodies.push_back(body.name);
   }
@@ -197,7 +200,7 @@ class CaseRun {
       : config_(config),
         out_(std::move(out)),
         domain_(make_domain(config)),
-        solver_ptr_(make_flow_solver(config, domain_.in_fluid)),
+        solver_ptr_(make_flow_solver(config, std::move(domain_.particles), domain_.in_fluid)),
         solver_(*solver_ptr_),
         layout_hash_(particle_layout_hash(solver_.particles())),
         restart_step_(restart.empty() ? -1 : restore(restart)),

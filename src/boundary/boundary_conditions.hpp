@@ -47,7 +47,7 @@
 
 #include <Eigen/Core>
 
-#include "case/case_config.hpp"
+#include "boundary/boundary_options.hpp"
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
 

@@ -1,35 +1,20 @@
 // The validated contents of a case file: plain data, SI units.
-// Defaults live here and only here; the case reader (case_reader.hpp) fills
-// these structs from TOML and checks every value against its allowed range.
+// Each default lives in one place: here, or in the options struct of the
+// layer that owns it (operators/operator_options.hpp, boundary/boundary_options.hpp).
+// The case reader (case_reader.hpp) fills these structs from TOML and checks
+// every value against its allowed range.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "boundary/boundary_options.hpp"
 #include "case/geometry_spec.hpp"
+#include "operators/operator_options.hpp"
 #include "physics/body_force.hpp"
 
 namespace eisph {
-
-// How the dummy particles get their velocity from the boundary particle they
-// are linked to.
-enum class DummyVelocityRule {
-  copy,    // u_dummy = u_wall (the paper's rule; first order at walls)
-  mirror,  // u_dummy = 2 u_wall - u(mirror point), the mirror point being
-           // 2 x_link - x_dummy: the odd reflection, off by d^2 u_nn
-  quadratic,  // u_dummy = 3 u_wall - 3 u(x_m) + u(x_2m), x_2m = 3 x_link - 2 x_dummy:
-              // the quadratic through the wall and two points along the normal,
-              // so that the Laplacian next to the wall is consistent (default)
-};
-
-// What the dummies outside walls and inlets hold for the pressure.
-enum class WallPressure {
-  copy,     // p_dummy = p_wall (the paper's): dp/dn = 0, first order
-  neumann,  // p_dummy = p(x_m) - (x_m - x_dummy) . grad p_wall, grad p_wall from the
-            // momentum equation at the wall, rho (nu lap u + F) (boundary/boundary_conditions.hpp)
-};
-constexpr const char* to_string(WallPressure w) { return w == WallPressure::neumann ? "neumann" : "copy"; }
 
 // Fractional-step variant.
 enum class ProjectionScheme {
@@ -67,35 +52,6 @@ enum class LidCorners {
   half,  // corner particles at rest with the side walls' dummies, moving at half the lid's velocity
 };
 
-// What the dummies outside a pressure outlet hold.
-enum class OutletPressure {
-  extrapolate,  // p_dummy = 2 p_outlet - p(mirror point): grad p continues through
-                // the outlet (default)
-  copy,         // p_dummy = p_outlet (the paper's): an artificial zero pressure
-                // gradient next to the outlet
-};
-
-// The discrete pressure gradient G of the projection and the predictor.
-enum class PressureGradient {
-  difference,  // (grad p)_a = sum_b V_b (p_b - p_a) grad_a W_ab: zero for a constant p
-               // on any distribution (default)
-  symmetric,   // (grad p)_a = sum_b V_b (p_a + p_b) grad_a W_ab (the paper's eq. 16):
-               // 2 p_a sum_b V_b grad_a W_ab for a constant p, which vanishes only where
-               // the support is full and symmetric (a lattice with its dummies)
-};
-
-// [kernel] gradient_correction: the kernel gradient in the divergence and the
-// pressure gradient as it is (the paper), or corrected to be exact for linear
-// fields on any distribution (Bonet & Lok 1999; operators/sph_operators.hpp).
-enum class GradientCorrection { none, linear };
-// [kernel] laplacian_correction: the Morris Laplacian as it is (the paper),
-// or each row scaled so that it is exact for |x - x_a|^2 (on a lattice
-// support, full and symmetric, for every quadratic): at h = 1.2 dx the plain
-// sums are 0.6 % low, an error that does not shrink with dx.
-enum class LaplacianCorrection { none, normalised };
-constexpr const char* to_string(LaplacianCorrection l) { return l == LaplacianCorrection::normalised ? "normalised" : "none"; }
-constexpr const char* to_string(GradientCorrection g) { return g == GradientCorrection::linear ? "linear" : "none"; }
-
 // The flow solver (solver.method): the paper's method or one of the two
 // Lagrangian methods it is compared with (solver/flow_solver.hpp).
 enum class SolverMethod {
@@ -105,16 +61,9 @@ enum class SolverMethod {
 };
 
 // The case-file words of the choices above (the reader accepts exactly these).
-constexpr const char* to_string(DummyVelocityRule r) {
-  return r == DummyVelocityRule::mirror ? "mirror" : r == DummyVelocityRule::quadratic ? "quadratic" : "copy";
-}
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
 }
-constexpr const char* to_string(PressureGradient g) {
-  return g == PressureGradient::symmetric ? "symmetric" : "difference";
-}
-constexpr const char* to_string(OutletPressure o) { return o == OutletPressure::copy ? "copy" : "extrapolate"; }
 constexpr const char* to_string(SolverMethod m) {
   return m == SolverMethod::lisph ? "lisph" : m == SolverMethod::wcsph ? "wcsph" : "eisph";
 }
@@ -229,12 +178,8 @@ struct CaseConfig {
   } fluid;
 
   // [kernel]
-  struct Kernel {
-    double h_over_dx = 1.2;   // smoothing length h / dx, in [1, 2]
-    double eta_over_h = 0.1;  // eta / h in the Morris and Cummins-Rudman terms, in (0, 1]
-    GradientCorrection gradient_correction = GradientCorrection::none;  // of grad W in D and G
-    LaplacianCorrection laplacian_correction = LaplacianCorrection::none;  // of L
-  } kernel;
+  using Kernel = OperatorOptions;
+  Kernel kernel;
 
   // [time]
   struct Time {

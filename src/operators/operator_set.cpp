@@ -2,12 +2,12 @@
 
 namespace eisph {
 
-void assign_initial_volumes(ParticleSet& particles, const CaseConfig::Kernel& kernel) {
+void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kernel) {
   if (particles.uniform()) return;
   assign_kernel_sum_volumes(particles, find_neighbour_pairs(particles, kernel.h_over_dx), kernel.h_over_dx);
 }
 
-SphOperators build_sph_operators(ParticleSet& particles, const CaseConfig::Kernel& kernel,
+SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& kernel,
                                  PressureGradient gradient_form, VolumeRule volumes) {
   SphOperators ops;
   ops.pairs = find_neighbour_pairs(particles, kernel.h_over_dx);

@@ -12,8 +12,8 @@
 
 #include <cstddef>
 
-#include "case/case_config.hpp"
 #include "neighbours/neighbour_pairs.hpp"
+#include "operators/operator_options.hpp"
 #include "operators/sph_operators.hpp"
 #include "particles/particle_set.hpp"
 
@@ -35,9 +35,9 @@ enum class VolumeRule { kernel_sum_if_non_uniform, keep };
 // Step 2 alone: eq. 23 volumes on a non-uniform distribution (a lattice is
 // left as it is). The Lagrangian methods call it once, at the start, and keep
 // the masses m = rho V that follow.
-void assign_initial_volumes(ParticleSet& particles, const CaseConfig::Kernel& kernel);
+void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kernel);
 
-SphOperators build_sph_operators(ParticleSet& particles, const CaseConfig::Kernel& kernel,
+SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& kernel,
                                  PressureGradient gradient_form,
                                  VolumeRule volumes = VolumeRule::kernel_sum_if_non_uniform);
 

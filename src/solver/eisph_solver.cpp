@@ -41,9 +41,11 @@ MomentumSolverOptions momentum_options(const CaseConfig::Solver& solver) {
 
 }  // namespace
 
-EisphSolver::EisphSolver(const CaseConfig& config)
+EisphSolver::EisphSolver(const CaseConfig& config) : EisphSolver(config, make_case_particles(config)) {}
+
+EisphSolver::EisphSolver(const CaseConfig& config, ParticleSet particles)
     : config_(config),
-      particles_(make_case_particles(config)),
+      particles_(std::move(particles)),
       kernel_(config.kernel.h_over_dx * particles_.dx),
       operators_(build_sph_operators(particles_, config.kernel, config.solver.pressure_gradient)),
       boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h(),

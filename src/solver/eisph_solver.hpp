@@ -54,6 +54,9 @@ namespace eisph {
 
 class EisphSolver final : public FlowSolver {
  public:
+  // On the particles the app made of the case (geometry/case_particles.hpp),
+  // or, in the one-argument form, on make_case_particles(config).
+  EisphSolver(const CaseConfig& config, ParticleSet particles);
   explicit EisphSolver(const CaseConfig& config);
 
   SolverMethod method() const override { return SolverMethod::eisph; }

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "geometry/case_particles.hpp"
 #include "geometry/fluid_region.hpp"
 #include "solver/eisph_solver.hpp"
 #include "solver/lisph_solver.hpp"
@@ -18,16 +19,20 @@ void FlowSolver::set_positions(const std::vector<double>&, const std::vector<dou
   throw std::logic_error("set_positions: this method's particles do not move");
 }
 
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, DomainTest in_domain) {
-  if (config.solver.method == SolverMethod::eisph) return std::make_unique<EisphSolver>(config);
+std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config) {
+  return make_flow_solver(config, make_case_particles(config));
+}
+
+std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain) {
+  if (config.solver.method == SolverMethod::eisph) return std::make_unique<EisphSolver>(config, std::move(particles));
   if (!in_domain) {
     const double tolerance = 1e-9 * config.geometry.dx;
     in_domain = [geometry = config.geometry, tolerance](double x, double y) {
       return in_fluid(geometry, x, y, tolerance);
     };
   }
-  if (config.solver.method == SolverMethod::lisph) return std::make_unique<LisphSolver>(config, std::move(in_domain));
-  return std::make_unique<WcsphSolver>(config, std::move(in_domain));
+  if (config.solver.method == SolverMethod::lisph) return std::make_unique<LisphSolver>(config, std::move(particles), std::move(in_domain));
+  return std::make_unique<WcsphSolver>(config, std::move(particles), std::move(in_domain));
 }
 
 }  // namespace eisph

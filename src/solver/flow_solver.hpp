@@ -116,8 +116,11 @@ class FlowSolver {
   virtual StepResult take_step(double max_dt) = 0;
 };
 
-// The solver of config.solver.method. `in_domain` (Lagrangian methods): the
-// fluid region; empty: in_fluid(config.geometry, x, y) (geometry/fluid_region.hpp).
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, DomainTest in_domain = {});
+// The solver of config.solver.method, on `particles` (the app makes them once,
+// geometry/case_particles.hpp). `in_domain` (Lagrangian methods): the fluid
+// region; empty: in_fluid(config.geometry, x, y) (geometry/fluid_region.hpp).
+std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain = {});
+// The same on make_case_particles(config).
+std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config);
 
 }  // namespace eisph

@@ -24,6 +24,8 @@
 // every 20 steps: 20 ms against 15 ms a step.)
 #pragma once
 
+#include <memory>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 

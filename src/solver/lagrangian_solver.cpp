@@ -4,15 +4,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometry/case_particles.hpp"
 #include "operators/operator_set.hpp"
 
 namespace eisph {
 
-LagrangianSolver::LagrangianSolver(const CaseConfig& config, DomainTest in_domain, const char* name)
+LagrangianSolver::LagrangianSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain,
+                                   const char* name)
     : config_(config),
       in_domain_(std::move(in_domain)),
-      particles_(make_case_particles(config)),
+      particles_(std::move(particles)),
       kernel_(config.kernel.h_over_dx * particles_.dx),
       inactive_(particles_.size(), false),
       u_ref_(config.reference.velocity),

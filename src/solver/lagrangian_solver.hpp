@@ -38,10 +38,10 @@ class LagrangianSolver : public FlowSolver {
   const std::vector<bool>& inactive() const override { return inactive_; }
 
  protected:
-  // Reads the case's particles, kernel, fluid and reference values; the
-  // state starts as initial_flow_state(). Throws std::invalid_argument for a
+  // The case's particles (made by the app, geometry/case_particles.hpp), its
+  // kernel, fluid and reference values; the state starts as initial_flow_state(). Throws std::invalid_argument for a
   // reference velocity or length that is not > 0, or no domain test.
-  LagrangianSolver(const CaseConfig& config, DomainTest in_domain, const char* name);
+  LagrangianSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain, const char* name);
 
   // The wall guard and the loss test after the positions' update (the last
   // act of every step); the state's time and step advance by one dt.

@@ -19,8 +19,8 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
-LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
-    : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
+LisphSolver::LisphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain)
+    : LagrangianSolver(config, std::move(particles), std::move(in_domain), "LisphSolver"),
       rho_(config.fluid.rho),
       krylov_(config.solver) {
   dt_nominal_ = dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it

@@ -89,7 +89,7 @@ namespace eisph {
 
 class LisphSolver final : public LagrangianSolver {
  public:
-  LisphSolver(const CaseConfig& config, DomainTest in_domain);
+  LisphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain);
 
 
   SolverMethod method() const override { return SolverMethod::lisph; }

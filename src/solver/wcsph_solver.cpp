@@ -18,8 +18,8 @@ constexpr double tait_gamma = 7.0;
 
 }  // namespace
 
-WcsphSolver::WcsphSolver(const CaseConfig& config, DomainTest in_domain)
-    : LagrangianSolver(config, std::move(in_domain), "WcsphSolver"),
+WcsphSolver::WcsphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain)
+    : LagrangianSolver(config, std::move(particles), std::move(in_domain), "WcsphSolver"),
       rho0_(config.fluid.rho),
       delta_(config.solver.delta_sph),
       alpha_(config.solver.artificial_viscosity),

@@ -127,7 +127,7 @@ class BoundaryConditions;
 
 class WcsphSolver final : public LagrangianSolver {
  public:
-  WcsphSolver(const CaseConfig& config, DomainTest in_domain);
+  WcsphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain);
   ~WcsphSolver() override;
 
 
