@@ -72,7 +72,7 @@ TEST_F(CaseGeometryErrors, UnknownKeysInTheNewTablesAreNamedWithASuggestion) {
                "wall_clearance, lower, upper, left, right, body)",
                "did you mean 'dx'?");
   expect_error(replaced(duct, "type = \"outlet\"\n", "type = \"outlet\"\npresure = 1\n"), "presure",
-               "unknown key 'geometry.right.presure' (known keys in [geometry.right]: type, u, v, velocity, pressure)",
+               "unknown key 'geometry.right.presure' (known keys in [geometry.right]: type, u, v, flux, velocity, pressure)",
                "did you mean 'pressure'?");
   expect_error(replaced(duct, "length = 0.1\n", "lenght = 0.1\n"), "lenght", "unknown key 'reference.lenght'",
                "did you mean 'length'?");

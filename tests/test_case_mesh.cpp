@@ -83,7 +83,7 @@ TEST_F(CaseMesh, UnknownKeyIsNamedWithASuggestion) {
   expect_error(replaced(duct, "dummy_layers = 5", "dumy_layers = 5"), "dumy_layers", "unknown key 'mesh.dumy_layers'",
                "did you mean 'dummy_layers'?");
   expect_error(replaced(duct, "pressure = 2.0", "presure = 2.0"), "presure", "unknown key 'mesh.boundary[4].presure'",
-               "known keys in [[mesh.boundary]]: group, type, u, v, pressure, body");
+               "known keys in [[mesh.boundary]]: group, type, u, v, flux, pressure, body");
 }
 
 TEST_F(CaseMesh, FileIsRequiredExistingAndAGeoOrMsh) {

@@ -101,8 +101,9 @@ TEST(ChannelFlowPoiseuille, InletAndOutletGiveTheParabolaAndThePressureDrop) {
 
   const SurfaceDiagnostics diagnostics(solver.particles(), solver.kernel(), c.fluid.rho, nu);
   const MassBalance m = diagnostics.mass_balance(solver.state());
-  // The inlet particles' trapezoid rule on the parabola is exact up to -(dx/D)^2 relative.
-  EXPECT_NEAR(m.inflow, U * D * (1 - 1.0 / 400), 1e-9 * U * D);
+  // The inlet's u is scaled to the parabola's flux (geometry.left.flux = "exact";
+  // the particles' trapezoid rule alone is low by (dx/D)^2).
+  EXPECT_NEAR(m.inflow, U * D, 1e-9 * U * D);
   EXPECT_LT(std::abs(m.imbalance()), 5e-3);     // inflow = outflow at steady state
   // The walls' drag balances the pressure drop: 2 tau_w L = drop D, tau_w = 6 mu U / D.
   double wall_drag = 0;

@@ -297,7 +297,8 @@ TEST(ChannelDuct, CurvedWallLeavesNoParticleTooCloseAndNoGap) {
   for (std::size_t a = 0; a < p.size(); ++a) {
     if (p.kind[a] != ParticleKind::inlet) continue;
     EXPECT_NEAR(p.x[a], 0.0, 1e-15);
-    EXPECT_DOUBLE_EQ(p.prescribed_u[a], duct_inlet_u(p.y[a]));
+    // the profile scaled to its flux (geometry.left.flux = "exact"): 20 intervals, trapezoid low by 1/20^2
+    EXPECT_NEAR(p.prescribed_u[a], duct_inlet_u(p.y[a]) / (1 - 1.0 / 400), 1e-14);
     EXPECT_EQ(p.prescribed_v[a], 0.0);
     EXPECT_EQ(p.normal_x[a], 1.0);
     inlet_ds += p.ds[a];
@@ -398,6 +399,34 @@ TEST(ChannelCylinder, BodySurfaceAndDummyRings) {
               per_layer[2], per_layer[3], per_layer[4], dummy_volume, annulus);
   for (int k = 1; k <= 4; ++k) EXPECT_EQ(per_layer[static_cast<std::size_t>(k)], 31u) << "layer " << k;
   EXPECT_NEAR(dummy_volume / annulus, 1.0, 3e-3);
+}
+
+// The inlet's flux, sum over its particles of u ds (the trapezoid rule closed
+// by the wall corners, u = 0): a uniform profile loses u ds / 2 at each corner,
+// 2 % of the flow at 49 inlet particles; the "exact" rule (default) scales u
+// to the profile's integral. A parabola vanishing at the walls: the trapezoid
+// rule is low by (ds/H)^2 exactly, so the scale is 1 / (1 - 1/n^2).
+TEST(ChannelInlet, ParticlesCarryTheProfilesFlux) {
+  const auto inflow = [](const ParticleSet& p) {
+    double q = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+      if (p.kind[a] == ParticleKind::inlet) q += p.prescribed_u[a] * p.normal_x[a] * p.ds[a];
+    return q;
+  };
+  ChannelGeometry g = cylinder_channel();
+  EXPECT_NEAR(inflow(make_channel(g)), 0.2 * 0.5, 1e-14);
+  g.left.inlet_flux = InletFlux::nodal;
+  EXPECT_NEAR(inflow(make_channel(g)), 0.2 * (0.5 - g.dx), 1e-14);
+  const double H = 0.5, U = 0.2;
+  g.left.inlet_u = [=](double y) { return 6 * U * y * (H - y) / (H * H); };
+  const ParticleSet nodal = make_channel(g);
+  EXPECT_NEAR(inflow(nodal), U * H * (1 - 1.0 / 2500), 1e-14);
+  g.left.inlet_flux = InletFlux::exact;
+  const ParticleSet exact = make_channel(g);
+  EXPECT_NEAR(inflow(exact), U * H, 1e-14);
+  for (std::size_t a = 0; a < exact.size(); ++a)
+    if (exact.kind[a] == ParticleKind::inlet)
+      EXPECT_NEAR(exact.prescribed_u[a], nodal.prescribed_u[a] / (1 - 1.0 / 2500), 1e-14);
 }
 
 // ---------------------------------------------------------------------------

@@ -158,7 +158,8 @@ TEST_F(MeshDistributionTest, ChannelWithACylinderHasItsInletOutletAndBody) {
     const std::string& group = p.group_names[static_cast<std::size_t>(p.group[a])];
     if (p.kind[a] == ParticleKind::inlet) {
       EXPECT_EQ(group, "inlet");
-      EXPECT_DOUBLE_EQ(p.prescribed_u[a], 4 * p.y[a] * (1 - p.y[a]));
+      // the parabola scaled to its flux: 20 equal inlet edges, trapezoid low by 1/20^2
+      EXPECT_NEAR(p.prescribed_u[a], 4 * p.y[a] * (1 - p.y[a]) / (1 - 1.0 / 400), 1e-9);
       EXPECT_GT(p.y[a], 0);  // the corners are wall particles
       EXPECT_LT(p.y[a], 1);
     } else if (p.kind[a] == ParticleKind::outlet) {

@@ -247,6 +247,8 @@ void add_end_keys(std::vector<KeyDescriptor>& keys, std::string_view end_name,
                                    field(&ChannelEnd::kind)));
   keys.push_back(expression_key(prefix + "u", "y", field(&ChannelEnd::inlet_u)));
   keys.push_back(expression_key(prefix + "v", "y", field(&ChannelEnd::inlet_v)));
+  keys.push_back(word_key<InletFlux>(prefix + "flux", {{"exact", InletFlux::exact}, {"nodal", InletFlux::nodal}},
+                                     field(&ChannelEnd::inlet_flux)));
   keys.push_back(pair_key(prefix + "velocity", [end](CaseConfig& config, std::size_t, Point velocity) {
     (config.geometry.*end).u = velocity[0];
     (config.geometry.*end).v = velocity[1];
@@ -332,6 +334,8 @@ std::vector<KeyDescriptor> make_case_keys() {
       // of y); read as expressions, a wall's checked to be constant.
       in_array(expression_key("mesh.boundary.u", "y", mesh_boundary_field(&MeshBoundary::inlet_u))),
       in_array(expression_key("mesh.boundary.v", "y", mesh_boundary_field(&MeshBoundary::inlet_v))),
+      in_array(word_key<InletFlux>("mesh.boundary.flux", {{"exact", InletFlux::exact}, {"nodal", InletFlux::nodal}},
+                                   mesh_boundary_field(&MeshBoundary::inlet_flux))),
       in_array(real_key("mesh.boundary.pressure", Interval{}, mesh_boundary_field(&MeshBoundary::pressure))),
       in_array(flag_key("mesh.boundary.body", mesh_boundary_field(&MeshBoundary::body))),
 

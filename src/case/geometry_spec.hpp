@@ -55,12 +55,19 @@ constexpr const char* to_string(EndKind k) {
   return "?";
 }
 
+// How an inlet's particles carry its profile u(y) (geometry.<end>.flux):
+//   exact  u scaled so that their trapezoid rule, closed by the wall corners,
+//          gives the profile's flux, the integral of u over the end (default)
+//   nodal  u(y) at each particle as it is (before issue 11)
+enum class InletFlux { exact, nodal };
+
 // The vertical segment closing the channel at x_min ("left") or x_max ("right").
 struct ChannelEnd {
   std::string name;  // "left", "right"
   EndKind kind = EndKind::wall;
   double u = 0, v = 0;              // wall: its velocity
   ScalarFunction inlet_u, inlet_v;  // inlet: velocity profile as functions of y
+  InletFlux inlet_flux = InletFlux::exact;  // inlet: see InletFlux
   double pressure = 0;              // outlet: the fixed pressure (Pa)
 };
 
@@ -85,7 +92,7 @@ struct ChannelGeometry {
   int dummy_layers = 4;   // layers of dummies outside walls, inlets and outlets
   double x_min = 0, x_max = 1;
   ChannelWall lower{"lower", {}, 0, 0}, upper{"upper", {}, 0, 0};
-  ChannelEnd left{"left", EndKind::wall, 0, 0, {}, {}, 0}, right{"right", EndKind::wall, 0, 0, {}, {}, 0};
+  ChannelEnd left{"left", EndKind::wall, 0, 0, {}, {}, InletFlux::exact, 0}, right{"right", EndKind::wall, 0, 0, {}, {}, InletFlux::exact, 0};
   std::vector<CircleBody> bodies;
   // A corner particle where an end meets the lower or upper wall belongs to
   // the end when the end is a wall and this is true (the cavity's lid corners
@@ -127,6 +134,7 @@ struct MeshBoundary {
   MeshBoundaryKind kind = MeshBoundaryKind::wall;
   double u = 0, v = 0;              // wall: its velocity
   ScalarFunction inlet_u, inlet_v;  // inlet: velocity profile as functions of y
+  InletFlux inlet_flux = InletFlux::exact;  // inlet: see InletFlux
   double pressure = 0;              // outlet: the fixed pressure (Pa)
   bool body = false;                // wall: a body (Cd, Cl, surface pressure about its nodes' centroid)
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -440,6 +441,7 @@ ParticleSet make_channel(const ChannelGeometry& g) {
   const int upper_owner = add_owner(g.upper.name, ParticleKind::boundary, g.upper.u, g.upper.v, 0, nullptr, nullptr);
 
   std::vector<std::vector<Piece>> loops;  // each closed: piece k's end is piece k+1's start
+  int left_owner = -1, right_owner = -1;
   std::vector<Piece> lower_pieces = wall_pieces(g.lower, true, g, lower_owner);
   std::vector<Piece> upper_pieces = wall_pieces(g.upper, false, g, upper_owner);
   if (periodic) {
@@ -453,7 +455,8 @@ ParticleSet make_channel(const ChannelGeometry& g) {
         default: return add_owner(e.name, ParticleKind::boundary, e.u, e.v, 0, &e, nullptr);
       }
     };
-    const int left_owner = end_owner(g.left), right_owner = end_owner(g.right);
+    left_owner = end_owner(g.left);
+    right_owner = end_owner(g.right);
     // Counter-clockwise: lower left to right, right end up, upper right to left, left end down.
     std::vector<Piece> loop = std::move(lower_pieces);
     loop.push_back(segment_piece(lower.end(), upper.end(), {-1.0, 0.0}, dx, right_owner));
@@ -566,6 +569,31 @@ ParticleSet make_channel(const ChannelGeometry& g) {
         extrude(id, [&](double depth) { return 0.5 * (b.layer_gap(k, k - 1, depth) + b.layer_gap(k, k + 1, depth)); });
       }
     }
+  }
+
+  // --- Inlet flux. The inlet particles' flux, sum u_k ds, is the trapezoid
+  // rule over the end closed by the wall corners, where u = 0. For a profile
+  // that vanishes at the walls it is the profile's flux to O(dx^2); a profile
+  // that does not (a uniform inlet) loses u ds / 2 at each corner, a
+  // first-order deficit in the flow rate (2 % for the cylinder channel at
+  // dx = 0.01, which took 2 % off its Cd). The "exact" rule scales the inlet's
+  // u so that sum u_k ds is the integral of u(y) over the end (Simpson, 2000
+  // intervals); a scale outside [0.5, 2] (a profile of both signs whose flux
+  // the corners dominate) is left at 1.
+  for (const auto& [end, owner, at] : {std::tuple{&g.left, left_owner, lower.start()}, std::tuple{&g.right, right_owner, lower.end()}}) {
+    if (owner < 0 || end->kind != EndKind::inlet || end->inlet_flux != InletFlux::exact) continue;
+    const double y_low = at[1], y_up = upper.y_at(at[0]);
+    constexpr int intervals = 2000;
+    const double step = (y_up - y_low) / intervals;
+    double exact = end->inlet_u(y_low) + end->inlet_u(y_up);
+    for (int k = 1; k < intervals; ++k) exact += (k % 2 == 1 ? 4.0 : 2.0) * end->inlet_u(y_low + k * step);
+    exact *= step / 3;
+    double nodal = 0;
+    for (const Node& nd : nodes)
+      if (nd.owner == owner && nd.kind == ParticleKind::inlet) nodal += nd.u * nd.ds;
+    if (nodal == 0 || !(exact / nodal >= 0.5 && exact / nodal <= 2.0)) continue;
+    for (Node& nd : nodes)
+      if (nd.owner == owner && nd.kind == ParticleKind::inlet) nd.u *= exact / nodal;
   }
 
   // --- Fluid lattice.

@@ -195,6 +195,39 @@ class Builder {
                        spacing_[static_cast<std::size_t>(where->b)]));
   }
 
+  // Inlet flux (geometry/channel.cpp explains it): the inlet particles'
+  // sum (u . n) ds is the trapezoid rule over the group's edges, whose end
+  // nodes at the corners are wall nodes; with flux = "exact" the inlet's
+  // (u, v) are scaled so that it equals the profile's flux over the group's
+  // edges (Simpson on each edge), a scale outside [0.5, 2] left at 1.
+  void scale_inlet_fluxes(ParticleSet& particles) const {
+    for (std::size_t b = 0; b < spec_.boundaries.size(); ++b) {
+      const MeshBoundary& spec = spec_.boundaries[b];
+      if (spec.kind != MeshBoundaryKind::inlet || spec.inlet_flux != InletFlux::exact) continue;
+      const auto normal_speed = [&](P at, P n) { return spec.inlet_u(at[1]) * n[0] + (spec.inlet_v ? spec.inlet_v(at[1]) : 0.0) * n[1]; };
+      double exact = 0;
+      for (std::size_t k = 0; k < edges_.size(); ++k) {
+        const EdgeUse& e = edges_[k];
+        if (e.triangles != 1 || e.group < 0 || group_spec_[static_cast<std::size_t>(e.group)] != static_cast<int>(b)) continue;
+        const P n = edge_normal(static_cast<int>(k)), xa = x(e.a), xb = x(e.b);
+        const P mid{0.5 * (xa[0] + xb[0]), 0.5 * (xa[1] + xb[1])};
+        exact += norm(sub(xb, xa)) / 6 * (normal_speed(xa, n) + 4 * normal_speed(mid, n) + normal_speed(xb, n));
+      }
+      const int group = particles.group_index(spec.group);
+      double nodal = 0;
+      for (std::size_t a = 0; a < particles.size(); ++a)
+        if (particles.kind[a] == ParticleKind::inlet && particles.group[a] == group)
+          nodal += (particles.prescribed_u[a] * particles.normal_x[a] + particles.prescribed_v[a] * particles.normal_y[a]) *
+                   particles.ds[a];
+      if (nodal == 0 || !(exact / nodal >= 0.5 && exact / nodal <= 2.0)) continue;
+      for (std::size_t a = 0; a < particles.size(); ++a)
+        if (particles.kind[a] == ParticleKind::inlet && particles.group[a] == group) {
+          particles.prescribed_u[a] *= exact / nodal;
+          particles.prescribed_v[a] *= exact / nodal;
+        }
+    }
+  }
+
   // The unit normal of boundary edge k into the fluid (towards its triangle's third node).
   P edge_normal(int k) const {
     const EdgeUse& e = edges_[static_cast<std::size_t>(k)];
@@ -276,6 +309,7 @@ class Builder {
       sources.push_back({static_cast<int>(i), xa, normal, n1, n2, spacing_[a], ds, dot(n1, sub(xn, xa)) > 0});
     }
 
+    scale_inlet_fluxes(particles);
     add_dummies(particles, out.domain, sources, spec_.dummy_layers);
     particles.dx = *std::min_element(particles.spacing.begin(), particles.spacing.end());
 
