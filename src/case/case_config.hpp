@@ -92,8 +92,13 @@ enum class GradientCorrection { none, linear };
 // or each row scaled so that it is exact for |x - x_a|^2 (on a lattice
 // support, full and symmetric, for every quadratic): at h = 1.2 dx the plain
 // sums are 0.6 % low, an error that does not shrink with dx.
-enum class LaplacianCorrection { none, normalised };
-constexpr const char* to_string(LaplacianCorrection l) { return l == LaplacianCorrection::normalised ? "normalised" : "none"; }
+// "consistent": each row first made exact for linear fields (the first
+// moment, O(1/h) next to curved walls and bodies on a lattice), then
+// normalised (operators/sph_operators.hpp, build_laplacian).
+enum class LaplacianCorrection { none, normalised, consistent };
+constexpr const char* to_string(LaplacianCorrection l) {
+  return l == LaplacianCorrection::consistent ? "consistent" : l == LaplacianCorrection::normalised ? "normalised" : "none";
+}
 constexpr const char* to_string(GradientCorrection g) { return g == GradientCorrection::linear ? "linear" : "none"; }
 
 // The flow solver (solver.method): the paper's method or one of the two

@@ -353,7 +353,8 @@ std::vector<KeyDescriptor> make_case_keys() {
                                    {{"none", GradientCorrection::none}, {"linear", GradientCorrection::linear}},
                                    member(&C::kernel, &C::Kernel::gradient_correction)),
       word_key<LaplacianCorrection>("kernel.laplacian_correction",
-                                    {{"none", LaplacianCorrection::none}, {"normalised", LaplacianCorrection::normalised}},
+                                    {{"none", LaplacianCorrection::none}, {"normalised", LaplacianCorrection::normalised},
+                                     {"consistent", LaplacianCorrection::consistent}},
                                     member(&C::kernel, &C::Kernel::laplacian_correction)),
 
       real_key("time.courant", Interval::left_open(0, 1), member(&C::time, &C::Time::courant)),

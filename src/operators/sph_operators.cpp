@@ -1,5 +1,7 @@
 #include "operators/sph_operators.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <vector>
 
@@ -74,14 +76,42 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 }
 
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
-                             bool normalised) {
+                             bool normalised, bool linear) {
   const auto& V = particles.volume;
   std::vector<double> scale(particles.size(), 1.0);
-  const auto coefficient = [&](std::size_t k, std::size_t b) {
+  const auto morris = [&](std::size_t k, std::size_t b) {
     // x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0
     const double eta = eta_over_h * pairs.h[k];
     const double xdotg = pairs.rx[k] * pairs.gx[k] + pairs.ry[k] * pairs.gy[k];
     return 2.0 * V[b] * xdotg / (pairs.r[k] * pairs.r[k] + eta * eta);
+  };
+  // linear: c_ab + V_b mu_a . grad_a W_ab, mu_a = M_a^-T lambda_a, with
+  // lambda_a = sum_b c_ab x_ab (the plain row on x and y) and M_a the moment
+  // matrix of the corrected gradient, so the row vanishes on linear fields.
+  std::vector<double> mu_x(particles.size(), 0.0), mu_y(particles.size(), 0.0);
+  if (linear)
+    for (std::size_t a = 0; a < particles.size(); ++a) {
+      if (!carries_equations(particles.kind[a])) continue;
+      double lx = 0, ly = 0, mxx = 0, mxy = 0, myx = 0, myy = 0;  // M_ij = sum V_b g_i (x_b - x_a)_j
+      for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+        const auto b = static_cast<std::size_t>(pairs.neighbour[k]);
+        const double c = morris(k, b);
+        lx += c * pairs.rx[k];
+        ly += c * pairs.ry[k];
+        mxx -= V[b] * pairs.gx[k] * pairs.rx[k];
+        mxy -= V[b] * pairs.gx[k] * pairs.ry[k];
+        myx -= V[b] * pairs.gy[k] * pairs.rx[k];
+        myy -= V[b] * pairs.gy[k] * pairs.ry[k];
+      }
+      const double det = mxx * myy - mxy * myx, trace = mxx + myy;
+      if (!(std::abs(det) > 1e-3 * trace * trace)) continue;  // too one-sided: the plain row
+      // mu = M^-T lambda
+      mu_x[a] = (myy * lx - myx * ly) / det;
+      mu_y[a] = (-mxy * lx + mxx * ly) / det;
+    }
+  const auto coefficient = [&](std::size_t k, std::size_t b) {
+    const auto a = static_cast<std::size_t>(std::upper_bound(pairs.offset.begin(), pairs.offset.end(), k) - pairs.offset.begin() - 1);
+    return morris(k, b) + (linear ? V[b] * (mu_x[a] * pairs.gx[k] + mu_y[a] * pairs.gy[k]) : 0.0);
   };
   if (normalised)
     for (std::size_t a = 0; a < particles.size(); ++a) {

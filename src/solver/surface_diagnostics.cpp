@@ -26,12 +26,13 @@ SurfaceDiagnostics::SurfaceDiagnostics(const ParticleSet& particles, const Quart
   }
   for (auto& g : by_index) {
     if (g.wall.empty()) continue;
-    std::vector<SamplePoint> near, far;
+    std::vector<SamplePoint> near, far, farther;
     for (const int b : g.wall) {
       const auto ub = static_cast<std::size_t>(b);
       const double nx = particles.normal_x[ub], ny = particles.normal_y[ub];
       near.push_back({particles.x[ub] + dx_ * nx, particles.y[ub] + dx_ * ny});
       far.push_back({particles.x[ub] + 2 * dx_ * nx, particles.y[ub] + 2 * dx_ * ny});
+      farther.push_back({particles.x[ub] + 3 * dx_ * nx, particles.y[ub] + 3 * dx_ * ny});
       g.centre_x += particles.x[ub];
       g.centre_y += particles.y[ub];
     }
@@ -39,6 +40,7 @@ SurfaceDiagnostics::SurfaceDiagnostics(const ParticleSet& particles, const Quart
     g.centre_y /= static_cast<double>(g.wall.size());
     g.near = build_mls_interpolation(particles, kernel, near);
     g.far = build_mls_interpolation(particles, kernel, far);
+    g.farther = build_mls_interpolation(particles, kernel, farther);
     groups_.push_back(std::move(g));
   }
 }
@@ -48,13 +50,14 @@ std::vector<SurfaceForce> SurfaceDiagnostics::forces(const FlowState& s) const {
   for (const auto& g : groups_) {
     SurfaceForce f{g.name};
     const Eigen::VectorXd u1 = g.near * s.u, v1 = g.near * s.v, u2 = g.far * s.u, v2 = g.far * s.v;
+    const Eigen::VectorXd u3 = g.farther * s.u, v3 = g.farther * s.v;
     for (std::size_t k = 0; k < g.wall.size(); ++k) {
       const auto b = static_cast<std::size_t>(g.wall[k]);
       const auto e = static_cast<Eigen::Index>(k);
       const double ds = particles_.ds[b], nx = particles_.normal_x[b], ny = particles_.normal_y[b];
       const double p = s.p[static_cast<Eigen::Index>(b)];
-      const double dudn = (4 * u1[e] - u2[e] - 3 * s.u[static_cast<Eigen::Index>(b)]) / (2 * dx_);
-      const double dvdn = (4 * v1[e] - v2[e] - 3 * s.v[static_cast<Eigen::Index>(b)]) / (2 * dx_);
+      const double dudn = (18 * u1[e] - 9 * u2[e] + 2 * u3[e] - 11 * s.u[static_cast<Eigen::Index>(b)]) / (6 * dx_);
+      const double dvdn = (18 * v1[e] - 9 * v2[e] + 2 * v3[e] - 11 * s.v[static_cast<Eigen::Index>(b)]) / (6 * dx_);
       f.pressure_x -= p * nx * ds;
       f.pressure_y -= p * ny * ds;
       f.viscous_x += mu_ * dudn * ds;

@@ -4,8 +4,13 @@
 //                               (n_b: unit normal into the fluid; on a no-slip
 //                               wall the viscous traction is mu du/dn, since
 //                               tangential derivatives and d(u.n)/dn vanish there)
-//   du/dn at b                  (4 u(x_b + dx n) - u(x_b + 2 dx n) - 3 u_b) / (2 dx),
-//                               second order, u at the two points by MLS
+//   du/dn at b                  (18 u_1 - 9 u_2 + 2 u_3 - 11 u_b) / (6 dx),  u_k = u(x_b + k dx n)
+//                               by MLS: the one-sided cubic through s = 0, dx, 2 dx, 3 dx.
+//                               On the Taylor-Couette field u_t = A (r - R^2/r) (1 + cos theta)
+//                               round the cylinder of the shipped case (R = 5 dx at dx = 0.01)
+//                               the viscous force is 1.8 % low at dx = 0.01, 0.50 % at 0.005,
+//                               0.12 % at 0.0025; with the quadratic through s = 0, dx, 2 dx
+//                               (before) 3.0 %, 0.97 %, 0.28 % (tests/test_surface_forces.cpp).
 //   mass balance                inflow  =  sum_inlet  (u.n) ds,
 //                               outflow = -sum_outlet (u.n) ds  (trapezoid rule:
 //                               the wall corners, u = 0, close each end)
@@ -54,7 +59,7 @@ class SurfaceDiagnostics {
   struct Group {
     std::string name;
     std::vector<int> wall;  // its boundary particles
-    SparseMatrix near, far; // MLS at x_b + dx n_b and x_b + 2 dx n_b (rows: wall particles)
+    SparseMatrix near, far, farther; // MLS at x_b + k dx n_b, k = 1, 2, 3 (rows: wall particles)
     double centre_x = 0, centre_y = 0;
   };
   const ParticleSet& particles_;
