@@ -425,8 +425,9 @@ TEST(ChannelInlet, ParticlesCarryTheProfilesFlux) {
   const ParticleSet exact = make_channel(g);
   EXPECT_NEAR(inflow(exact), U * H, 1e-14);
   for (std::size_t a = 0; a < exact.size(); ++a) {
-    if (exact.kind[a] == ParticleKind::inlet)
+    if (exact.kind[a] == ParticleKind::inlet) {
       EXPECT_NEAR(exact.prescribed_u[a], nodal.prescribed_u[a] / (1 - 1.0 / 2500), 1e-14);
+    }
   }
 }
 
