@@ -27,6 +27,32 @@ if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)
                       "(scripts/setup.sh does), or pass -DGMSH_INCLUDE_DIR=... -DGMSH_LIBRARY=...")
 endif()
 
+# PETSc (Debian: petsc-dev, built with openmpi, hypre, MUMPS) is the linear
+# algebra of the pressure solves `amg`, `gamg` and `mumps` (linalg/petsc_*.hpp).
+# Found by pkg-config (PETSc.pc); a PETSc of one's own through PETSC_DIR
+# (and PETSC_ARCH) in the environment or on the command line.
+find_package(PkgConfig REQUIRED)
+if(NOT PETSC_DIR AND DEFINED ENV{PETSC_DIR})
+  set(PETSC_DIR "$ENV{PETSC_DIR}")
+endif()
+if(NOT PETSC_ARCH AND DEFINED ENV{PETSC_ARCH})
+  set(PETSC_ARCH "$ENV{PETSC_ARCH}")
+endif()
+if(PETSC_DIR)
+  set(ENV{PKG_CONFIG_PATH} "${PETSC_DIR}/${PETSC_ARCH}/lib/pkgconfig:${PETSC_DIR}/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
+endif()
+pkg_search_module(PETSC IMPORTED_TARGET PETSc petsc)
+if(NOT PETSC_FOUND)
+  message(FATAL_ERROR "PETSc not found (no PETSc.pc for pkg-config): install the Debian package 'petsc-dev' "
+                      "(scripts/setup.sh does), or set PETSC_DIR (and PETSC_ARCH) to a PETSc installation")
+endif()
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no C++ bindings
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MPI not found: PETSc needs the MPI it was built with (Debian: 'libopenmpi-dev', "
+                      "pulled in by 'petsc-dev')")
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3 -march=x86-64-v2)
@@ -43,7 +69,7 @@ list(FILTER EISPH_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(eisph_core STATIC ${EISPH_CORE_SOURCES})
 target_include_directories(eisph_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(eisph_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
-  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt muparser::muparser ${GMSH_LIBRARY})
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt muparser::muparser ${GMSH_LIBRARY} PkgConfig::PETSC MPI::MPI_CXX)
 target_include_directories(eisph_core SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_compile_definitions(eisph_core PUBLIC EISPH_VERSION="${PROJECT_VERSION}"
   EISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -56,7 +82,8 @@ if(EISPH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB EISPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(eisph_tests ${EISPH_TEST_SOURCES})
-  target_link_libraries(eisph_tests PRIVATE eisph_core GTest::gtest GTest::gtest_main)
+  # tests/test_main.cpp: GoogleTest's main with the PETSc session around it.
+  target_link_libraries(eisph_tests PRIVATE eisph_core GTest::gtest)
   include(GoogleTest)
   gtest_discover_tests(eisph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

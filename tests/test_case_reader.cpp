@@ -246,7 +246,7 @@ TEST_F(CaseReaderOverrides, ErrorsNameTheOverride) {
   EXPECT_EQ(error_of(file, {"fluid.nu=small"}), "--set fluid.nu=small: fluid.nu must be a number > 0");
   EXPECT_EQ(error_of(file, {"solver.pressure_solver=lu"}),
             "--set solver.pressure_solver=lu: solver.pressure_solver must be one of \"direct\", "
-            "\"bicgstab\", \"cg\"");
+            "\"bicgstab\", \"cg\", \"amg\", \"gamg\", \"mumps\"");
 }
 
 TEST_F(CaseReaderOverrides, WithoutEqualsSignIsRejected) {

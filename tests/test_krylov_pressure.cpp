@@ -59,11 +59,10 @@ DisorderedSystem disordered_cavity(int n, double jitter) {
   return {std::move(p), std::move(system), std::move(b)};
 }
 
-CaseConfig::Solver krylov_settings(Preconditioner pre, double tolerance) {
-  CaseConfig::Solver s;
-  s.pressure_solver = PressureSolver::bicgstab;
+KrylovPressureOptions krylov_settings(Preconditioner pre, double tolerance) {
+  KrylovPressureOptions s;
   s.preconditioner = pre;
-  s.lisph_tolerance = tolerance;
+  s.tolerance = tolerance;
   return s;
 }
 
@@ -81,8 +80,8 @@ TEST(KrylovPressure, AgreesWithTheSparseLuOnADisorderedCavityForEveryPreconditio
   std::printf("disordered 20 x 20 cavity: %ld unknowns, |A - A^T| / |A| = %.3f\n", static_cast<long>(A.rows()), asymmetry);
   EXPECT_GT(asymmetry, 1e-3);
 
-  CaseConfig::Solver lu_settings;
-  lu_settings.pressure_solver = PressureSolver::direct;
+  PoissonSolverOptions lu_settings;
+  lu_settings.kind = PressureSolver::direct;
   PoissonSolver lu(d.system.A, d.system.A_s, lu_settings, d.system.mean_weights);
   Eigen::VectorXd q_lu;
   const PoissonSolveStats lu_stats = lu.solve(d.b, q_lu);
@@ -111,7 +110,7 @@ TEST(KrylovPressure, AgreesWithTheSparseLuOnADisorderedCavityForEveryPreconditio
 // a silently wrong pressure.
 TEST(KrylovPressure, NotConvergingInMaxIterationsThrows) {
   DisorderedSystem d = disordered_cavity(20, 0.25);
-  CaseConfig::Solver s = krylov_settings(Preconditioner::diagonal, 1e-12);
+  KrylovPressureOptions s = krylov_settings(Preconditioner::diagonal, 1e-12);
   s.max_iterations = 3;
   KrylovPressureSolver krylov(s);
   krylov.set_matrix(d.system.A, d.system.A_s, d.system.mean_weights);

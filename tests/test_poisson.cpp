@@ -50,9 +50,9 @@ CavitySystem cavity_system(int n) {
   return {std::move(p), unknowns, std::move(system.A), std::move(system.A_s), std::move(system.mean_weights)};
 }
 
-CaseConfig::Solver settings(PressureSolver which) {
-  CaseConfig::Solver s;
-  s.pressure_solver = which;
+PoissonSolverOptions settings(PressureSolver which) {
+  PoissonSolverOptions s;
+  s.kind = which;
   s.tolerance = 1e-12;
   return s;
 }
@@ -143,7 +143,7 @@ TEST_F(PoissonNonsingular, CgSolvesTheSymmetrisedSystem) {
   const PoissonSolver::Matrix At = S.A.transpose();
   const PoissonSolver::Matrix B = 0.5 * (S.A + At) - identity(S.A.rows());
   const Eigen::VectorXd q_exact = some_vector(B.rows());
-  const CaseConfig::Solver s = settings(PressureSolver::cg);
+  const PoissonSolverOptions s = settings(PressureSolver::cg);
   PoissonSolver solver(B, B, s, Eigen::VectorXd());
   Eigen::VectorXd q;
   const PoissonSolveStats stats = solver.solve(B * q_exact, q);
@@ -216,7 +216,7 @@ TEST_F(PoissonSingular, CgWithLaggedDummiesConvergesToTheDirectSolution) {
 }
 
 TEST(PoissonSolverSetup, RejectsBadInput) {
-  const CaseConfig::Solver s = settings(PressureSolver::direct);
+  const PoissonSolverOptions s = settings(PressureSolver::direct);
   PoissonSolver::Matrix rect(3, 4);
   EXPECT_THROW(PoissonSolver(rect, rect, s, Eigen::VectorXd()), std::invalid_argument);
   EXPECT_THROW(PoissonSolver(PoissonSolver::Matrix(0, 0), PoissonSolver::Matrix(0, 0), s, Eigen::VectorXd()), std::invalid_argument);

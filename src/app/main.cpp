@@ -1,6 +1,7 @@
 // eisph: Eulerian incompressible SPH for internal flows.
 //   eisph run CASE.toml [--out DIR] [--set KEY=VALUE]...
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -11,8 +12,28 @@
 #include "app/run_case.hpp"
 #include "case/case_reader.hpp"
 #include "geometry/channel.hpp"
+#include "linalg/petsc_session.hpp"
+
+namespace {
+
+// The rank count mpirun gives this process (openmpi, MPICH/PMI), 1 without it.
+int launched_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  return 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // PETSc (the amg, gamg and mumps pressure solvers) starts on first use and
+  // is finalised when main returns.
+  const eisph::PetscSession petsc;
+  if (launched_ranks() > 1) {
+    std::fprintf(stderr, "eisph: started on %d MPI ranks: eisph runs on one rank so far "
+                         "(mpirun -np > 1 is not supported yet)\n", launched_ranks());
+    return 2;
+  }
   CLI::App app{"eisph: Eulerian incompressible SPH solver for internal flows"};
   app.set_version_flag("--version", std::string("eisph ") + EISPH_VERSION);
   app.require_subcommand(1);

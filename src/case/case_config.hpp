@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case/geometry_spec.hpp"
+#include "linalg/solver_options.hpp"  // PressureSolver, Preconditioner
 #include "physics/body_force.hpp"
 
 namespace eisph {
@@ -38,20 +39,6 @@ enum class ProjectionScheme {
   stabilised,      // pressure increment with a fixed stabilisation time tau in
                    // place of dt, and L p = 0 on the wall rows: steady state
                    // independent of dt (default; see solver/eisph_solver.hpp)
-};
-
-// Linear solver for the pressure Poisson equation.
-enum class PressureSolver {
-  direct,    // sparse LU factorisation built once, reused every step (default)
-  bicgstab,  // BiCGSTAB with an incomplete-LU preconditioner built once
-  cg,        // conjugate gradient with a diagonal preconditioner (the paper's)
-};
-
-// Preconditioner of lisph's BiCGSTAB pressure solve (linalg/krylov_pressure_solver.hpp).
-enum class Preconditioner {
-  ic,        // incomplete Cholesky of -A_s
-  ilut,      // incomplete LU of the pinned A (default: the fastest measured)
-  diagonal,  // Jacobi
 };
 
 // wcsph's formulation (solver/wcsph_solver.hpp).
@@ -118,15 +105,6 @@ constexpr const char* to_string(OutletPressure o) { return o == OutletPressure::
 constexpr const char* to_string(SolverMethod m) {
   return m == SolverMethod::lisph ? "lisph" : m == SolverMethod::wcsph ? "wcsph" : "eisph";
 }
-constexpr const char* to_string(PressureSolver s) {
-  switch (s) {
-    case PressureSolver::direct: return "direct";
-    case PressureSolver::bicgstab: return "bicgstab";
-    case PressureSolver::cg: return "cg";
-  }
-  return "?";
-}
-
 // How the predictor advances the momentum equation (solver.momentum).
 enum class MomentumScheme {
   explicit_predictor,  // u* = u^n + dt [nu L u^n - D(u^n u^n) + F] (the paper's; dt from eq. 22)
@@ -280,6 +258,9 @@ struct CaseConfig {
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
+    // pressure_solver = amg, gamg, mumps: PETSc options (e.g. "-ksp_type bcgs"),
+    // read by PETSc with the prefix -pressure_ (linalg/solver_options.hpp)
+    std::string petsc_options;
     int max_iterations = 5000;  // for iterative solvers, >= 1
     // lisph's pressure solve (it rebuilds the matrix every step; solver.pressure_solver and
     // solver.tolerance are eisph's): bicgstab (warm-started BiCGSTAB, linalg/krylov_pressure_solver.hpp)

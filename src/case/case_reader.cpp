@@ -394,8 +394,12 @@ std::vector<KeyDescriptor> make_case_keys() {
       word_key<PressureSolver>("solver.pressure_solver",
                                {{"direct", PressureSolver::direct},
                                 {"bicgstab", PressureSolver::bicgstab},
-                                {"cg", PressureSolver::cg}},
+                                {"cg", PressureSolver::cg},
+                                {"amg", PressureSolver::amg},
+                                {"gamg", PressureSolver::gamg},
+                                {"mumps", PressureSolver::mumps}},
                                member(&C::solver, &C::Solver::pressure_solver)),
+      text_key("solver.petsc_options", member(&C::solver, &C::Solver::petsc_options)),
       word_key<OutletPressure>("solver.outlet_pressure",
                                {{"extrapolate", OutletPressure::extrapolate},
                                 {"copy", OutletPressure::copy}},
@@ -1049,6 +1053,21 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
     origins.fail("solver.sound_speed",
                  fmt::format("{} m/s is below 10 U_ref = {} m/s (Mach > 0.1: density errors above 1 %)",
                              config.solver.sound_speed, c_min));
+  }
+  if (origins.has("solver.petsc_options")) {
+    // PETSc options: "-name [value]" words, given without the -pressure_ prefix the solver adds.
+    const std::string& options = config.solver.petsc_options;
+    const auto first = options.find_first_not_of(" \t");
+    if (first != std::string::npos && options[first] != '-')
+      origins.fail("solver.petsc_options", "must start with a PETSc option (\"-ksp_type bcgs ...\")");
+    for (std::size_t at = options.find("-pressure_"); at != std::string::npos; at = options.find("-pressure_", at + 1))
+      if (at == 0 || options[at - 1] == ' ' || options[at - 1] == '\t')
+        origins.fail("solver.petsc_options", "takes the options without their prefix: \"-ksp_type\", not "
+                                             "\"-pressure_ksp_type\" (the solver adds -pressure_)");
+    if (!uses_petsc(config.solver.pressure_solver))
+      origins.fail("solver.petsc_options", fmt::format("needs a PETSc pressure solver (solver.pressure_solver = \"amg\", "
+                                                       "\"gamg\" or \"mumps\"), not \"{}\"",
+                                                       to_string(config.solver.pressure_solver)));
   }
   if (config.mesh.given() && !origins.has("solver.pressure_stabilisation"))
     config.solver.pressure_stabilisation = mesh_default_pressure_stabilisation;

@@ -76,7 +76,7 @@ Matrix pin_row(Matrix A, int k) {
 
 }  // namespace
 
-KrylovPressureSolver::KrylovPressureSolver(const CaseConfig::Solver& settings) : settings_(settings) {}
+KrylovPressureSolver::KrylovPressureSolver(const KrylovPressureOptions& settings) : settings_(settings) {}
 KrylovPressureSolver::~KrylovPressureSolver() = default;
 KrylovPressureSolver::KrylovPressureSolver(KrylovPressureSolver&&) noexcept = default;
 KrylovPressureSolver& KrylovPressureSolver::operator=(KrylovPressureSolver&&) noexcept = default;
@@ -147,7 +147,7 @@ PoissonSolveStats KrylovPressureSolver::solve(Eigen::VectorXd b, Eigen::VectorXd
   }
   const auto fail = [&](const char* what) {
     throw std::runtime_error(std::string("pressure solver: BiCGSTAB did not reach the tolerance ") +
-                             std::to_string(settings_.lisph_tolerance) + " (" + what + ") in " +
+                             std::to_string(settings_.tolerance) + " (" + what + ") in " +
                              std::to_string(stats.iterations) +
                              " iterations (raise solver.max_iterations, or use solver.lisph_pressure_solver = \"direct\")");
   };
@@ -157,7 +157,7 @@ PoissonSolveStats KrylovPressureSolver::solve(Eigen::VectorXd b, Eigen::VectorXd
     return stats;
   };
   if (!singular()) {
-    if (!solve_pinned(b, q, stats.iterations, settings_.lisph_tolerance)) fail("pressure");
+    if (!solve_pinned(b, q, stats.iterations, settings_.tolerance)) fail("pressure");
     stats.residual = (A_ * q - b).norm() / b_norm;
     return done();
   }
@@ -169,14 +169,14 @@ PoissonSolveStats KrylovPressureSolver::solve(Eigen::VectorXd b, Eigen::VectorXd
   // q_1 enters q as lambda q_1, lambda ~ the incompatible fraction of |b| / sqrt(n): its residual
   // needs only tolerance / that fraction (the last step's, halved; at most 1e-3, and a strict
   // re-solve below if the answer's residual is off).
-  const double unit_tolerance = std::clamp(0.5 * settings_.lisph_tolerance / std::max(last_incompatible_, 1e-12),
-                                           settings_.lisph_tolerance, 1e-3);
+  const double unit_tolerance = std::clamp(0.5 * settings_.tolerance / std::max(last_incompatible_, 1e-12),
+                                           settings_.tolerance, 1e-3);
   if (!solve_pinned(ones, unit_, stats.iterations, unit_tolerance)) fail("unit source");
   Eigen::VectorXd q_b = q.array() - q[k];
   q_b += lambda_ * unit_;  // the previous answer, as q_b would have been for it
   Eigen::VectorXd b_pinned = b;
   b_pinned[k] = 0.0;
-  if (!solve_pinned(b_pinned, q_b, stats.iterations, settings_.lisph_tolerance)) fail("pressure");
+  if (!solve_pinned(b_pinned, q_b, stats.iterations, settings_.tolerance)) fail("pressure");
   double a_qb = 0, a_q1 = 0;
   for (const auto& [c, value] : pinned_row_) a_qb += value * q_b[c], a_q1 += value * unit_[c];
   const double denominator = a_q1 - 1.0;
@@ -188,7 +188,7 @@ PoissonSolveStats KrylovPressureSolver::solve(Eigen::VectorXd b, Eigen::VectorXd
   stats.incompatible = std::abs(lambda_) * std::sqrt(static_cast<double>(n)) / b_norm;
   last_incompatible_ = stats.incompatible;
   stats.residual = (A_ * q - compatible).norm() / compatible.norm();
-  if (stats.residual > 2 * settings_.lisph_tolerance && unit_tolerance > settings_.lisph_tolerance) {
+  if (stats.residual > 2 * settings_.tolerance && unit_tolerance > settings_.tolerance) {
     last_incompatible_ = 1.0;  // the fraction grew: solve again, q_1 to the full tolerance
     return solve(std::move(b), q);
   }

@@ -9,7 +9,7 @@
 // disordered 20 x 20 cavity |A - A^T| / |A| = 0.011, tests/
 // test_krylov_pressure.cpp), so the Krylov method is BiCGSTAB (Eigen's
 // bicgstab()), on A with one row pinned (closed domains, below), stopped when
-// |b - A q| <= solver.lisph_tolerance |b|. Preconditioners (solver.preconditioner):
+// |b - A q| <= tolerance |b|. Preconditioners (KrylovPressureOptions):
 //   ic        an incomplete Cholesky factor of -A_s (Eigen::IncompleteCholesky,
 //             AMD ordering), A_s = S L S^T the couplings among the unknowns
 //             without the dummies: symmetric (equal volumes) and, without the
@@ -57,7 +57,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "case/case_config.hpp"
+#include "linalg/solver_options.hpp"
 #include "linalg/poisson_solver.hpp"
 
 namespace eisph {
@@ -66,8 +66,8 @@ class KrylovPressureSolver {
  public:
   using Matrix = Eigen::SparseMatrix<double>;
 
-  // settings: lisph_tolerance, max_iterations, preconditioner.
-  explicit KrylovPressureSolver(const CaseConfig::Solver& settings);
+  // settings: the tolerance, max_iterations and preconditioner of the solves.
+  explicit KrylovPressureSolver(const KrylovPressureOptions& settings);
   ~KrylovPressureSolver();
   KrylovPressureSolver(KrylovPressureSolver&&) noexcept;
   KrylovPressureSolver& operator=(KrylovPressureSolver&&) noexcept;
@@ -95,7 +95,7 @@ class KrylovPressureSolver {
   void build_preconditioner(const Matrix& A_s);
   bool solve_pinned(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations, double tolerance) const;
 
-  CaseConfig::Solver settings_;
+  KrylovPressureOptions settings_;
   Matrix A_, M_;  // A and A with row k pinned (closed domains; else M = A)
   Eigen::VectorXd mean_weights_;
   int pinned_ = -1;

@@ -1,11 +1,15 @@
 #include "linalg/poisson_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
+
+#include "linalg/petsc_krylov.hpp"
+#include "linalg/petsc_matrix.hpp"
 
 namespace eisph {
 
@@ -51,7 +55,7 @@ class DirectBackend final : public PoissonSolverBackend {
 template <class Krylov>
 class KrylovBackend final : public PoissonSolverBackend {
  public:
-  KrylovBackend(const Matrix& A, const CaseConfig::Solver& s, double sign) : sign_(sign) {
+  KrylovBackend(const Matrix& A, const PoissonSolverOptions& s, double sign) : sign_(sign) {
     krylov_.setTolerance(s.tolerance);
     krylov_.setMaxIterations(s.max_iterations);
     krylov_.compute(sign * A);
@@ -65,6 +69,25 @@ class KrylovBackend final : public PoissonSolverBackend {
  private:
   double sign_;  // CG wants the positive form -A
   Krylov krylov_;
+};
+
+// PETSc (amg, gamg, mumps) on -M, M the system matrix: AMG wants a positive
+// diagonal, and the Laplacian's is negative.
+class PetscBackend final : public PoissonSolverBackend {
+ public:
+  PetscBackend(const Matrix& M, const PoissonSolverOptions& options, const PetscNullSpace& null_space = {})
+      : matrix_(Matrix(-M)), krylov_(matrix_, options, null_space) {}
+  int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override { return krylov_.solve(-b, q); }
+  // x with M^T x = b.
+  Eigen::VectorXd solve_transpose(const Eigen::VectorXd& b) {
+    Eigen::VectorXd x;
+    krylov_.solve_transpose(-b, x);
+    return x;
+  }
+
+ private:
+  PetscMatrix matrix_;
+  PetscKrylov krylov_;
 };
 
 using Bicgstab = Eigen::BiCGSTAB<Matrix, Eigen::IncompleteLUT<double>>;
@@ -82,13 +105,28 @@ Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
   return lu.solve(e);
 }
 
+// The same y by a PETSc solve of (-A^T with row k pinned) y = e_k (the
+// pinned row's sign kept positive for AMG), to 1e-2 of the tolerance.
+Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, PoissonSolverOptions options) {
+  options.tolerance = std::max(1e-14, 1e-2 * options.tolerance);
+  const PetscMatrix pinned(pin_row(Matrix(-Matrix(A.transpose())), k));
+  PetscKrylov krylov(pinned, options);
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
+  e[k] = 1.0;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(A.rows());
+  krylov.solve(e, y);
+  return y;
+}
+
 }  // namespace
 
-PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights)
+PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& settings, Eigen::VectorXd mean_weights)
     : A_(std::move(A)), mean_weights_(std::move(mean_weights)) {
   const auto start = std::chrono::steady_clock::now();
   if (A_.rows() != A_.cols() || A_.rows() == 0) throw std::invalid_argument("pressure solver: A must be square");
-  const bool is_cg = settings.pressure_solver == PressureSolver::cg;
+  const bool is_cg = settings.kind == PressureSolver::cg;
+  // amg and gamg take the singular matrix with PETSc's null spaces; the rest pin a row.
+  const bool null_spaces = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg;
   Matrix system = A_;
   if (is_cg) {
     if (A_s.rows() != A_.rows() || A_s.cols() != A_.cols()) throw std::invalid_argument("pressure solver: A_s shape");
@@ -102,11 +140,13 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& set
   if (singular()) {
     if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
     mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
-    row_pinned_ = !is_cg;
+    row_pinned_ = !is_cg && !null_spaces;
     if (row_pinned_) system = pin_row(A_, pinned_);
+    if (null_spaces) left_null_ = petsc_left_null_vector(A_, pinned_, settings);  // before the solver that takes it
   }
   DirectBackend* direct = nullptr;
-  switch (settings.pressure_solver) {
+  PetscBackend* petsc = nullptr;
+  switch (settings.kind) {
     case PressureSolver::direct: {
       auto backend = std::make_unique<DirectBackend>(system);
       direct = backend.get();
@@ -115,6 +155,17 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& set
     }
     case PressureSolver::bicgstab: impl_ = std::make_unique<KrylovBackend<Bicgstab>>(system, settings, 1.0); break;
     case PressureSolver::cg: impl_ = std::make_unique<KrylovBackend<Cg>>(system, settings, -1.0); break;
+    case PressureSolver::amg:
+    case PressureSolver::gamg:
+    case PressureSolver::mumps: {
+      PetscNullSpace null_space;
+      null_space.constant = null_spaces && singular();
+      null_space.left = left_null_;
+      auto backend = std::make_unique<PetscBackend>(system, settings, null_space);
+      petsc = backend.get();
+      impl_ = std::move(backend);
+      break;
+    }
   }
   if (singular()) {
     // The left null vector. With the direct solver, from the factorisation of
@@ -123,13 +174,16 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& set
     // A^T y - (a_k - e_k) y_k), so no second factorisation (of A^T) is needed.
     // Checked: if |A^T y| is not small (a failed transpose solve), the
     // factorisation of A^T is used as before.
+    // mumps: the same from its factors; amg, gamg: a PETSc solve with A^T.
     bool found = false;
-    if (direct != nullptr) {
+    if (direct != nullptr || (petsc != nullptr && row_pinned_)) {
       Eigen::VectorXd rhs = -Eigen::VectorXd(A_.row(pinned_).transpose());
       rhs[pinned_] += 1.0;
-      left_null_ = direct->solve_transpose(rhs);
+      left_null_ = direct != nullptr ? direct->solve_transpose(rhs) : petsc->solve_transpose(rhs);
       const double check = (A_.transpose() * left_null_).norm();
       found = left_null_.allFinite() && check <= 1e-8 * A_.norm() * left_null_.norm();
+    } else if (null_spaces) {
+      found = true;  // computed above
     }
     if (!found) left_null_ = left_null_vector(A_, pinned_);
     shift_ = Eigen::VectorXd::Ones(A_.rows());

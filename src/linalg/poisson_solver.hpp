@@ -6,6 +6,10 @@
 // general matrices:
 //   direct    sparse LU (Eigen::SparseLU, COLAMD ordering), factorised once;
 //   bicgstab  BiCGSTAB with an incomplete LU (ILUT) built once;
+//   amg, gamg PETSc's GMRES with hypre's BoomerAMG or PETSc's GAMG
+//             (linalg/petsc_krylov.hpp), on -A (positive diagonal, as AMG
+//             expects), warm-started from the incoming q;
+//   mumps     PETSc's LU through MUMPS, factorised once;
 //   cg        the paper's conjugate gradient (diagonal preconditioner). CG
 //             needs a symmetric matrix, so it solves with the symmetric part
 //             A_s (the couplings among fluid and boundary particles, S L S^T,
@@ -23,8 +27,15 @@
 //   1. the left null vector y (A^T y = 0) is computed once; each right-hand
 //      side loses its incompatible part, b <- b - (y.b / y.1) 1;
 //   2. the constant is fixed by zero mean of q over the "mean weights"
-//      (fluid particles, volume-weighted); direct and bicgstab solve with one
-//      row pinned (q_k = 0), exact for a compatible b, then shift the mean.
+//      (fluid particles, volume-weighted); direct, bicgstab and mumps solve
+//      with one row pinned (q_k = 0), exact for a compatible b, then shift
+//      the mean. amg and gamg solve the singular system itself, with the
+//      constant as PETSc's null space and y as its transpose null space, and
+//      then shift the mean: the same q, to the solver tolerance.
+// y comes from the LU's transpose solve (direct, mumps: no second
+// factorisation, see the constructor), from a PETSc solve of A^T with row k
+// pinned (amg, gamg: to 1e-2 of the tolerance, since an error in y is an
+// incompatible part left in b), else from a sparse LU of that matrix.
 #pragma once
 
 #include <memory>
@@ -32,7 +43,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "case/case_config.hpp"
+#include "linalg/solver_options.hpp"
 
 namespace eisph {
 
@@ -50,7 +61,7 @@ class PoissonSolver {
   // A_s: the symmetric part used by cg (ignored by the others).
   // mean_weights: empty when A is nonsingular (a pressure boundary exists);
   // otherwise the weights of the zero-mean condition (sum to 1).
-  PoissonSolver(Matrix A, Matrix A_s, const CaseConfig::Solver& settings, Eigen::VectorXd mean_weights);
+  PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& options, Eigen::VectorXd mean_weights);
   ~PoissonSolver();
   PoissonSolver(PoissonSolver&&) noexcept;
   PoissonSolver& operator=(PoissonSolver&&) noexcept;

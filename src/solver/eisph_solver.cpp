@@ -17,9 +17,14 @@ using Clock = std::chrono::steady_clock;
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
                                   const ParticleSet& particles, const CaseConfig::Solver& settings) {
   PressureSystem system = fold_pressure_system(laplacian, boundary, particles);
+  PoissonSolverOptions options;  // the case file's [solver] keys, in linalg's terms
+  options.kind = settings.pressure_solver;
+  options.tolerance = settings.tolerance;
+  options.max_iterations = settings.max_iterations;
+  options.petsc_options = settings.petsc_options;
   // Without an outlet the domain is closed and p is fixed up to a constant
   // (mean_weights set); an outlet makes A nonsingular (mean_weights empty).
-  return PoissonSolver(std::move(system.A), std::move(system.A_s), settings, std::move(system.mean_weights));
+  return PoissonSolver(std::move(system.A), std::move(system.A_s), options, std::move(system.mean_weights));
 }
 
 ConvectiveTimeStepOptions cfl_options(const CaseConfig& config) {

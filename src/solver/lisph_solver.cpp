@@ -17,12 +17,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+KrylovPressureOptions krylov_options(const CaseConfig::Solver& solver) {
+  KrylovPressureOptions options;
+  options.tolerance = solver.lisph_tolerance;
+  options.max_iterations = solver.max_iterations;
+  options.preconditioner = solver.preconditioner;
+  return options;
+}
+
 }  // namespace
 
 LisphSolver::LisphSolver(const CaseConfig& config, DomainTest in_domain)
     : LagrangianSolver(config, std::move(in_domain), "LisphSolver"),
       rho_(config.fluid.rho),
-      krylov_(config.solver) {
+      krylov_(krylov_options(config.solver)) {
   dt_nominal_ = dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
   finish_setup();
@@ -69,10 +77,11 @@ StepResult LisphSolver::take_step(double max_dt) {
   PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
   // bicgstab: a Krylov solve warm-started from the last step (rebuilt
   // preconditioner); direct and cg: PoissonSolver, its set-up (an LU) every step.
-  CaseConfig::Solver settings = config_.solver;
-  settings.pressure_solver = config_.solver.lisph_pressure_solver;
+  PoissonSolverOptions settings;
+  settings.kind = config_.solver.lisph_pressure_solver;
   settings.tolerance = config_.solver.lisph_tolerance;
-  const bool krylov = settings.pressure_solver == PressureSolver::bicgstab;
+  settings.max_iterations = config_.solver.max_iterations;
+  const bool krylov = settings.kind == PressureSolver::bicgstab;
   std::optional<PoissonSolver> poisson;
   if (krylov) {
     krylov_.set_matrix(std::move(system.A), system.A_s, std::move(system.mean_weights));

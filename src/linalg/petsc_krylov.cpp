@@ -1,0 +1,166 @@
+#include "linalg/petsc_krylov.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <iterator>
+#include <sstream>
+#include <vector>
+#include <stdexcept>
+#include <string>
+
+#include "linalg/petsc_error.hpp"
+
+namespace eisph {
+
+namespace {
+
+const char* default_options(PressureSolver kind) {
+  switch (kind) {
+    case PressureSolver::amg: return "-ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg";
+    case PressureSolver::gamg: return "-ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true";
+    case PressureSolver::mumps: return "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps";
+    default: throw std::invalid_argument(std::string("PetscKrylov: \"") + to_string(kind) + "\" is not a PETSc solver");
+  }
+}
+
+// A singular A: no exact solve on the coarsest level (it is singular too, and
+// an LU of it returns values huge along the constant, which the null-space
+// projection then cancels with the round-off of their size: measured, the
+// true residual stalled at 1e-2 of |b| while GMRES's own estimate fell to
+// 1e-10), but relaxation there.
+const char* singular_options(PressureSolver kind) {
+  switch (kind) {
+    case PressureSolver::amg: return "-pc_hypre_boomeramg_relax_type_coarse symmetric-SOR/Jacobi";
+    case PressureSolver::gamg: return "-mg_coarse_ksp_type richardson -mg_coarse_pc_type jacobi -mg_coarse_ksp_max_it 5";
+    default: return "";
+  }
+}
+
+// The solver's options in PETSc's global database for as long as it is set
+// up (KSPSetFromOptions, KSPSetUp: every sub-solver a preconditioner makes,
+// such as GAMG's levels, reads its options there), then taken out again, so
+// that the next solver starts from PETSc's defaults and its own options.
+// Each "-name [value]" of `text` goes in as "-<prefix>name"; a name already
+// in the database (PETSC_OPTIONS in the environment) is left as it is.
+class ScopedOptions {
+ public:
+  ScopedOptions(const std::string& text, const std::string& prefix) {
+    std::istringstream words(text);
+    std::vector<std::string> tokens{std::istream_iterator<std::string>(words), {}};
+    const auto is_name = [](const std::string& t) {
+      return t.size() > 1 && t[0] == '-' && std::isalpha(static_cast<unsigned char>(t[1]));
+    };
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      if (!is_name(tokens[i])) throw std::runtime_error("PETSc options: \"" + tokens[i] + "\" is not an option name (\"" + text + "\")");
+      const std::string name = "-" + prefix + tokens[i].substr(1);
+      const bool has_value = i + 1 < tokens.size() && !is_name(tokens[i + 1]);
+      const std::string value = has_value ? tokens[++i] : std::string();
+      const bool ours = std::find(set_.begin(), set_.end(), name) != set_.end();
+      PetscBool present = PETSC_FALSE;
+      if (!ours) petsc_check(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &present), "PetscOptionsHasName");
+      if (present) continue;  // from the environment
+      petsc_check(PetscOptionsSetValue(nullptr, name.c_str(), has_value ? value.c_str() : nullptr), name.c_str());
+      if (!ours) set_.push_back(name);
+    }
+  }
+  ~ScopedOptions() {
+    for (const std::string& name : set_) PetscOptionsClearValue(nullptr, name.c_str());
+  }
+  ScopedOptions(const ScopedOptions&) = delete;
+  ScopedOptions& operator=(const ScopedOptions&) = delete;
+
+ private:
+  std::vector<std::string> set_;  // the names this put in
+};
+
+}  // namespace
+
+PetscKrylov::PetscKrylov(const PetscMatrix& A, const PoissonSolverOptions& options, const PetscNullSpace& null_space)
+    : A_(A), b_(A), x_(A), y_(A), tolerance_(options.tolerance), max_iterations_(options.max_iterations) {
+  // Later options win: the kind's defaults, then the singular extras, then the caller's.
+  std::string text = default_options(options.kind);
+  if (null_space.constant) text += std::string(" ") + singular_options(options.kind);
+  text += " " + options.petsc_options;
+  const ScopedOptions scoped(text, options.petsc_prefix);
+  petsc_check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
+  petsc_check(KSPSetOptionsPrefix(ksp_, options.petsc_prefix.c_str()), "KSPSetOptionsPrefix");
+  petsc_check(KSPSetOperators(ksp_, A_.get(), A_.get()), "KSPSetOperators");
+  petsc_check(KSPSetTolerances(ksp_, options.tolerance, 0.0, PETSC_DEFAULT, options.max_iterations), "KSPSetTolerances");
+  petsc_check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  KSPType type = nullptr;
+  petsc_check(KSPGetType(ksp_, &type), "KSPGetType");
+  direct_ = std::string(type) == KSPPREONLY;
+  if (!direct_) petsc_check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  if (null_space.constant) set_null_spaces(null_space.left);
+  petsc_check(KSPSetUp(ksp_), "KSPSetUp (the preconditioner: AMG hierarchy or LU factors)");
+}
+
+PetscKrylov::~PetscKrylov() {
+  if (ksp_ != nullptr) KSPDestroy(&ksp_);
+  if (null_space_ != nullptr) MatNullSpaceDestroy(&null_space_);
+  if (transpose_null_space_ != nullptr) MatNullSpaceDestroy(&transpose_null_space_);
+}
+
+void PetscKrylov::set_null_spaces(const Eigen::VectorXd& left_null) {  // before KSPSetUp
+  petsc_check(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_TRUE, 0, nullptr, &null_space_), "MatNullSpaceCreate");
+  petsc_check(MatSetNullSpace(A_.get(), null_space_), "MatSetNullSpace");
+  if (left_null.size() == 0) return;
+  y_.assign(left_null.normalized());
+  Vec y = y_.get();
+  petsc_check(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_FALSE, 1, &y, &transpose_null_space_), "MatNullSpaceCreate");
+  petsc_check(MatSetTransposeNullSpace(A_.get(), transpose_null_space_), "MatSetTransposeNullSpace");
+}
+
+int PetscKrylov::finish(const char* what) {
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  PetscInt iterations = 0;
+  petsc_check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+  petsc_check(KSPGetIterationNumber(ksp_, &iterations), "KSPGetIterationNumber");
+  if (reason < 0) {
+    PetscReal residual = 0;
+    KSPGetResidualNorm(ksp_, &residual);
+    throw std::runtime_error(std::string("pressure solver: PETSc ") + describe() + " " + what + " stopped (" +
+                             KSPConvergedReasons[reason] + ") after " + std::to_string(iterations) +
+                             " iterations at residual " + std::to_string(residual) + ", tolerance " +
+                             std::to_string(tolerance_) + " of |b| (raise solver.max_iterations = " +
+                             std::to_string(max_iterations_) + ", or pass solver.petsc_options)");
+  }
+  return direct_ ? 0 : static_cast<int>(iterations);
+}
+
+int PetscKrylov::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  b_.assign(b);
+  if (x.size() == b.size()) x_.assign(x);
+  else petsc_check(VecSet(x_.get(), 0.0), "VecSet");
+  petsc_check(KSPSolve(ksp_, b_.get(), x_.get()), "KSPSolve");
+  const int iterations = finish("solve");
+  x_.copy_to(x);
+  return iterations;
+}
+
+int PetscKrylov::solve_transpose(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  b_.assign(b);
+  petsc_check(VecSet(x_.get(), 0.0), "VecSet");
+  petsc_check(KSPSolveTranspose(ksp_, b_.get(), x_.get()), "KSPSolveTranspose");
+  const int iterations = finish("transpose solve");
+  x_.copy_to(x);
+  return iterations;
+}
+
+std::string PetscKrylov::describe() const {
+  KSPType type = nullptr;
+  KSPGetType(ksp_, &type);
+  PC pc = nullptr;
+  KSPGetPC(ksp_, &pc);
+  PCType pc_type = nullptr;
+  PCGetType(pc, &pc_type);
+  std::string text = std::string(type != nullptr ? type : "?") + " + " + (pc_type != nullptr ? pc_type : "?");
+  if (pc_type != nullptr && std::string(pc_type) == PCLU) {
+    MatSolverType solver = nullptr;
+    PCFactorGetMatSolverType(pc, &solver);
+    if (solver != nullptr) text += std::string(" (") + solver + ")";
+  }
+  return text;
+}
+
+}  // namespace eisph

@@ -1,0 +1,79 @@
+// A PETSc linear solver (KSP and its preconditioner) for one fixed matrix,
+// kept for the run: the preconditioner (AMG hierarchy or LU factors) is
+// built by the constructor and reused by every solve.
+//
+// What it solves is chosen by PoissonSolverOptions::kind, as PETSc options
+// under the solver's prefix (default -pressure_), which the options'
+// petsc_options string overrides, and PETSC_OPTIONS in the environment
+// (full names: -pressure_ksp_monitor) overrides both:
+//   amg    -ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg
+//   gamg   -ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true
+//   mumps  -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps
+// GMRES because the matrices are not symmetric; preconditioned on the right
+// so that the test |b - A x| <= tolerance |b| (PETSc's default test with
+// rtol = tolerance, atol = 0) is on the true residual. The iterative solves
+// start from the x passed in (a warm start).
+//
+// The options are in PETSc's global database only while the solver is set
+// up (the .cpp's ScopedOptions), so that solvers made one after the other
+// with the same prefix do not inherit each other's options. Options PETSc
+// reads at every solve (-ksp_view, -ksp_converged_reason) therefore work from
+// PETSC_OPTIONS only; -ksp_monitor works from both.
+//
+// Singular matrices (PetscNullSpace::constant): the constant vector is the null
+// space (MatSetNullSpace) and, if given, the left null vector y the
+// transpose null space (MatSetTransposeNullSpace: KSP projects b onto
+// y^perp before it iterates); the coarsest AMG level is relaxed instead of
+// solved exactly (see singular_options in the .cpp). For LU (mumps) the
+// caller pins a row instead.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <petscksp.h>
+
+#include "linalg/petsc_matrix.hpp"
+#include "linalg/solver_options.hpp"
+
+namespace eisph {
+
+// The null spaces of a singular matrix.
+struct PetscNullSpace {
+  bool constant = false;  // A 1 = 0
+  Eigen::VectorXd left;   // y with A^T y = 0, or empty
+};
+
+class PetscKrylov {
+ public:
+  // A: kept by reference (it must outlive the solver). kind: amg, gamg or mumps.
+  PetscKrylov(const PetscMatrix& A, const PoissonSolverOptions& options, const PetscNullSpace& null_space = {});
+  ~PetscKrylov();
+  PetscKrylov(const PetscKrylov&) = delete;
+  PetscKrylov& operator=(const PetscKrylov&) = delete;
+
+  // x: the initial guess in (iterative solvers), the solution out. Returns
+  // the iterations (0 for preonly, as for a direct solver). Throws std::runtime_error when KSP
+  // diverges or stops at max_iterations.
+  int solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // A^T x = b, from a zero guess (LU: the factors' transpose solve).
+  int solve_transpose(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
+  bool direct() const { return direct_; }  // preonly: one application of the preconditioner
+  std::string describe() const;            // "gmres + hypre", "preonly + lu (mumps)"
+
+ private:
+  void set_null_spaces(const Eigen::VectorXd& left_null);
+  int finish(const char* what);
+
+  const PetscMatrix& A_;
+  KSP ksp_ = nullptr;
+  MatNullSpace null_space_ = nullptr, transpose_null_space_ = nullptr;
+  PetscVector b_, x_;
+  PetscVector y_;  // the left null vector, normalised
+  bool direct_ = false;
+  double tolerance_ = 0;
+  int max_iterations_ = 0;
+};
+
+}  // namespace eisph

@@ -1,0 +1,81 @@
+#include "linalg/petsc_matrix.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include "linalg/petsc_error.hpp"
+#include "linalg/petsc_session.hpp"
+
+namespace eisph {
+
+PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A) {
+  petsc_require();
+  if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
+  const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt> rows = A;  // CSR with PETSc's index type
+  rows_ = static_cast<PetscInt>(rows.rows());
+  petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");
+  petsc_check(MatSetSizes(mat_, PETSC_DECIDE, PETSC_DECIDE, rows_, rows_), "MatSetSizes");
+  petsc_check(MatSetType(mat_, MATAIJ), "MatSetType");
+  PetscLayout row_layout = nullptr, column_layout = nullptr;  // the owned rows, before preallocation
+  petsc_check(MatGetLayouts(mat_, &row_layout, &column_layout), "MatGetLayouts");
+  petsc_check(PetscLayoutSetUp(row_layout), "PetscLayoutSetUp");
+  PetscInt first = 0, end = 0;
+  petsc_check(PetscLayoutGetRange(row_layout, &first, &end), "PetscLayoutGetRange");
+  std::vector<PetscInt> diagonal(static_cast<std::size_t>(end - first)), off(diagonal.size());
+  for (PetscInt r = first; r < end; ++r)
+    for (decltype(rows)::InnerIterator it(rows, r); it; ++it) {
+      const auto c = static_cast<PetscInt>(it.col());
+      ++(c >= first && c < end ? diagonal : off)[static_cast<std::size_t>(r - first)];
+    }
+  std::vector<PetscInt> total(diagonal.size());
+  for (std::size_t k = 0; k < total.size(); ++k) total[k] = diagonal[k] + off[k];
+  // Each call is a no-op for the other type.
+  petsc_check(MatSeqAIJSetPreallocation(mat_, 0, total.data()), "MatSeqAIJSetPreallocation");
+  petsc_check(MatMPIAIJSetPreallocation(mat_, 0, diagonal.data(), 0, off.data()), "MatMPIAIJSetPreallocation");
+  petsc_check(MatSetOption(mat_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  const PetscInt* outer = rows.outerIndexPtr();
+  for (PetscInt r = first; r < end; ++r) {
+    const PetscInt count = outer[r + 1] - outer[r];
+    petsc_check(MatSetValues(mat_, 1, &r, count, rows.innerIndexPtr() + outer[r], rows.valuePtr() + outer[r],
+                             INSERT_VALUES),
+                "MatSetValues");
+  }
+  petsc_check(MatAssemblyBegin(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
+PetscMatrix::~PetscMatrix() {
+  if (mat_ != nullptr) MatDestroy(&mat_);
+}
+
+PetscVector::PetscVector(const PetscMatrix& layout) {
+  petsc_check(MatCreateVecs(layout.get(), &vec_, nullptr), "MatCreateVecs");
+}
+
+PetscVector::~PetscVector() {
+  if (vec_ != nullptr) VecDestroy(&vec_);
+}
+
+void PetscVector::assign(const Eigen::VectorXd& x) {
+  PetscInt first = 0, end = 0, size = 0;
+  petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");
+  petsc_check(VecGetSize(vec_, &size), "VecGetSize");
+  if (x.size() != size) throw std::invalid_argument("PetscVector: size mismatch");
+  PetscScalar* a = nullptr;
+  petsc_check(VecGetArray(vec_, &a), "VecGetArray");
+  for (PetscInt i = first; i < end; ++i) a[i - first] = x[i];
+  petsc_check(VecRestoreArray(vec_, &a), "VecRestoreArray");
+}
+
+void PetscVector::copy_to(Eigen::VectorXd& x) const {
+  PetscInt first = 0, end = 0, size = 0;
+  petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");
+  petsc_check(VecGetSize(vec_, &size), "VecGetSize");
+  if (x.size() != size) x.resize(size);
+  const PetscScalar* a = nullptr;
+  petsc_check(VecGetArrayRead(vec_, &a), "VecGetArrayRead");
+  for (PetscInt i = first; i < end; ++i) x[i] = a[i - first];
+  petsc_check(VecRestoreArrayRead(vec_, &a), "VecRestoreArrayRead");
+}
+
+}  // namespace eisph

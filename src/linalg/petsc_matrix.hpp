@@ -1,0 +1,50 @@
+// PETSc matrices and vectors made from Eigen's, owned (RAII).
+//
+// PetscMatrix: an AIJ matrix (MATAIJ: SeqAIJ on one rank, MPIAIJ on several)
+// of a square Eigen sparse matrix, preallocated exactly from its row lengths
+// (split into the diagonal and off-diagonal blocks of the rank's rows, as
+// MPIAIJ wants) and filled with one MatSetValues per row. Each rank inserts
+// the rows it owns (MatGetOwnershipRange), so with a replicated Eigen matrix
+// the same code makes the distributed one; on one rank it owns every row.
+//
+// PetscVector: a vector with the matrix's row layout (MatCreateVecs), filled
+// from and copied back to an Eigen vector over the rank's rows.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <petscmat.h>
+
+namespace eisph {
+
+class PetscMatrix {
+ public:
+  explicit PetscMatrix(const Eigen::SparseMatrix<double>& A);
+  ~PetscMatrix();
+  PetscMatrix(const PetscMatrix&) = delete;
+  PetscMatrix& operator=(const PetscMatrix&) = delete;
+
+  Mat get() const { return mat_; }
+  PetscInt rows() const { return rows_; }
+
+ private:
+  Mat mat_ = nullptr;
+  PetscInt rows_ = 0;
+};
+
+class PetscVector {
+ public:
+  explicit PetscVector(const PetscMatrix& layout);  // zero, the matrix's row layout
+  ~PetscVector();
+  PetscVector(const PetscVector&) = delete;
+  PetscVector& operator=(const PetscVector&) = delete;
+
+  void assign(const Eigen::VectorXd& x);   // the rank's rows of x
+  void copy_to(Eigen::VectorXd& x) const;  // into the rank's rows of x (x has the global size)
+  Vec get() const { return vec_; }
+
+ private:
+  Vec vec_ = nullptr;
+};
+
+}  // namespace eisph

@@ -1,0 +1,234 @@
+// The PETSc pressure solvers (amg: GMRES + hypre BoomerAMG, gamg: GMRES +
+// GAMG, mumps: MUMPS LU; linalg/petsc_krylov.hpp) against the sparse LU
+// (direct) of PoissonSolver, on an open system (a channel with an outlet: A
+// nonsingular) and a closed one (the cavity: A 1 = 0, an incompatible b),
+// and a cavity run to steady state with amg against the same run with direct.
+#include "linalg/poisson_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "boundary/boundary_conditions.hpp"
+#include "case/case_reader.hpp"
+#include "geometry/case_particles.hpp"
+#include "geometry/cavity.hpp"
+#include "kernel/quartic_kernel.hpp"
+#include "neighbours/neighbour_pairs.hpp"
+#include "operators/mls_interpolation.hpp"
+#include "operators/sph_operators.hpp"
+#include "scratch_dir.hpp"
+#include "solver/eisph_solver.hpp"
+
+namespace eisph {
+namespace {
+
+struct System {
+  PressureSystem system;
+  Eigen::VectorXd b;      // rho/dt S D u of a smooth field that is not solenoidal
+  Eigen::VectorXd shift;  // the compatibility direction EisphSolver sets: 1 on fluid rows, 0.3 on wall rows
+};
+
+System pressure_system(const CaseConfig& config) {
+  const ParticleSet p = make_case_particles(config);
+  const QuarticKernel kernel(config.kernel.h_over_dx * p.dx);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, kernel);
+  const SparseMatrix laplacian = build_laplacian(p, pairs, config.kernel.eta_over_h);
+  const VectorOperator divergence = build_divergence(p, pairs);
+  const BoundaryConditions boundary(p, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel.h());
+  PressureSystem system = fold_pressure_system(laplacian, boundary, p);
+  const auto np = static_cast<Eigen::Index>(p.size());
+  Eigen::VectorXd u(np), v(np);
+  for (Eigen::Index a = 0; a < np; ++a) {
+    const double x = p.x[static_cast<std::size_t>(a)], y = p.y[static_cast<std::size_t>(a)];
+    u[a] = std::sin(M_PI * x) * std::cos(M_PI * y) + 0.3 * x * y;
+    v[a] = -std::cos(M_PI * x) * std::sin(M_PI * y) + 0.2 * x * x * y;
+  }
+  Eigen::VectorXd b = 1e3 * (boundary.unknown_rows() * (divergence.x * u + divergence.y * v));
+  Eigen::VectorXd shift = Eigen::VectorXd::Ones(b.size());
+  const auto& unknowns = boundary.unknown_particles();
+  for (std::size_t k = 0; k < unknowns.size(); ++k)
+    if (p.kind[static_cast<std::size_t>(unknowns[k])] != ParticleKind::fluid) shift[static_cast<Eigen::Index>(k)] = 0.3;
+  return {std::move(system), std::move(b), std::move(shift)};
+}
+
+// The 1 x 1 cavity, n particles a side (closed: singular A).
+CaseConfig cavity(int n) {
+  CaseConfig c;
+  c.geometry = cavity_channel({1.0, n, 1.0, 4, false});
+  c.reference = {1.0, 1.0};
+  return c;
+}
+
+// A channel 0 < y < 1, 0 < x < 2, dx = 1/n, inlet left, outlet right (nonsingular A).
+CaseConfig channel(int n) {
+  CaseConfig c;
+  auto& g = c.geometry;
+  g.dx = 1.0 / n;
+  g.x_min = 0;
+  g.x_max = 2;
+  g.lower.shape.y_of_x = [](double) { return 0.0; };
+  g.upper.shape.y_of_x = [](double) { return 1.0; };
+  g.left.kind = EndKind::inlet;
+  g.left.inlet_u = [](double y) { return 6 * y * (1 - y); };
+  g.left.inlet_v = [](double) { return 0.0; };
+  g.right.kind = EndKind::outlet;
+  c.reference = {1.0, 1.0};
+  return c;
+}
+
+PoissonSolverOptions options(PressureSolver kind, double tolerance = 1e-10) {
+  PoissonSolverOptions o;
+  o.kind = kind;
+  o.tolerance = tolerance;
+  return o;
+}
+
+const PressureSolver petsc_kinds[] = {PressureSolver::amg, PressureSolver::gamg, PressureSolver::mumps};
+
+// Error bounds. The iterative solvers stop at |A q - b| <= 1e-10 |b|; the
+// error is then at most cond(A) 1e-10, and cond(A) of these matrices is
+// ~1e3-1e4 (dx = 1/24: ~(2/dx)^2 h^2-scaled). Measured errors (printed):
+// amg, gamg ~1e-10 - 1e-9 on both systems, mumps ~1e-14. Bound: 1e-6 for the
+// Krylov solvers, 1e-10 for mumps (round-off of two LUs).
+double error_bound(PressureSolver kind) { return kind == PressureSolver::mumps ? 1e-10 : 1e-6; }
+
+TEST(PetscPressure, OpenChannelGivesTheDirectAnswer) {
+  const System s = pressure_system(channel(24));
+  ASSERT_EQ(s.system.mean_weights.size(), 0);  // the outlet makes A nonsingular
+  PoissonSolver direct(s.system.A, s.system.A_s, options(PressureSolver::direct), s.system.mean_weights);
+  Eigen::VectorXd q_direct;
+  direct.solve(s.b, q_direct);
+  for (const PressureSolver kind : petsc_kinds) {
+    SCOPED_TRACE(to_string(kind));
+    PoissonSolver petsc(s.system.A, s.system.A_s, options(kind), s.system.mean_weights);
+    EXPECT_FALSE(petsc.singular());
+    Eigen::VectorXd q;
+    const PoissonSolveStats stats = petsc.solve(s.b, q);
+    const double error = (q - q_direct).norm() / q_direct.norm();
+    std::printf("open %s: %d iterations, residual %.2e, error %.2e\n", to_string(kind), stats.iterations,
+                stats.residual, error);
+    EXPECT_LT(error, error_bound(kind));
+    EXPECT_LT(stats.residual, kind == PressureSolver::mumps ? 1e-12 : 1e-10);
+    EXPECT_EQ(stats.incompatible, 0.0);
+    if (kind == PressureSolver::mumps) {
+      EXPECT_EQ(stats.iterations, 0);
+    } else {
+      EXPECT_GE(stats.iterations, 1);
+      // Warm start from the answer: the residual is already below the tolerance.
+      const PoissonSolveStats again = petsc.solve(s.b, q);
+      EXPECT_EQ(again.iterations, 0);
+    }
+  }
+}
+
+// Closed domain: the incompatible part removed along EisphSolver's direction
+// (set_compatibility_shift), zero mean; the PETSc Krylov solvers take the
+// singular A with the null spaces, mumps the pinned A, direct its own path.
+TEST(PetscPressure, ClosedCavityGivesTheDirectAnswer) {
+  const System s = pressure_system(cavity(24));
+  ASSERT_GT(s.system.mean_weights.size(), 0);
+  PoissonSolver direct(s.system.A, s.system.A_s, options(PressureSolver::direct), s.system.mean_weights);
+  direct.set_compatibility_shift(s.shift);
+  Eigen::VectorXd q_direct;
+  const PoissonSolveStats reference = direct.solve(s.b, q_direct);
+  ASSERT_GT(reference.incompatible, 1e-6);  // b is incompatible: the test means something
+  for (const PressureSolver kind : petsc_kinds) {
+    SCOPED_TRACE(to_string(kind));
+    PoissonSolver petsc(s.system.A, s.system.A_s, options(kind), s.system.mean_weights);
+    EXPECT_TRUE(petsc.singular());
+    petsc.set_compatibility_shift(s.shift);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(s.b.size());
+    const PoissonSolveStats stats = petsc.solve(s.b, q);
+    const double error = (q - q_direct).norm() / q_direct.norm();
+    std::printf("closed %s: %d iterations, residual %.2e, error %.2e, incompatible %.6e vs %.6e\n", to_string(kind),
+                stats.iterations, stats.residual, error, stats.incompatible, reference.incompatible);
+    EXPECT_LT(error, error_bound(kind));
+    EXPECT_LT(stats.residual, kind == PressureSolver::mumps ? 1e-10 : 1e-9);  // LU: round-off x cond, measured 5e-12
+    // The incompatible part is y.b with y from A^T (to 1e-2 of the tolerance for amg, gamg).
+    EXPECT_NEAR(stats.incompatible, reference.incompatible, 1e-8 * reference.incompatible);
+    EXPECT_NEAR(s.system.mean_weights.dot(q), 0.0, 1e-12 * q.norm());
+  }
+}
+
+// petsc_options reach PETSc under the -pressure_ prefix and override the
+// defaults; a bad option value is an exception, not a wrong pressure.
+TEST(PetscPressure, PetscOptionsOverrideTheDefaults) {
+  const System s = pressure_system(channel(12));
+  PoissonSolver direct(s.system.A, s.system.A_s, options(PressureSolver::direct), s.system.mean_weights);
+  Eigen::VectorXd q_direct;
+  direct.solve(s.b, q_direct);
+  PoissonSolverOptions o = options(PressureSolver::amg);
+  o.petsc_options = "-ksp_type bcgs -pc_hypre_boomeramg_strong_threshold 0.5";
+  PoissonSolver bcgs(s.system.A, s.system.A_s, o, s.system.mean_weights);
+  Eigen::VectorXd q;
+  const PoissonSolveStats stats = bcgs.solve(s.b, q);
+  EXPECT_GE(stats.iterations, 1);
+  EXPECT_LT((q - q_direct).norm() / q_direct.norm(), 1e-6);
+  // MUMPS through the amg kind's options: a direct solve (no iterations).
+  o.petsc_options = "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps";
+  PoissonSolver lu(s.system.A, s.system.A_s, o, s.system.mean_weights);
+  EXPECT_EQ(lu.solve(s.b, q).iterations, 0);
+  EXPECT_LT((q - q_direct).norm() / q_direct.norm(), 1e-10);
+  o.petsc_options = "-pc_type no_such_preconditioner";
+  EXPECT_THROW(PoissonSolver(s.system.A, s.system.A_s, o, s.system.mean_weights), std::runtime_error);
+}
+
+TEST(PetscPressure, NotConvergingInMaxIterationsThrows) {
+  const System s = pressure_system(channel(12));
+  PoissonSolverOptions o = options(PressureSolver::amg, 1e-12);
+  o.max_iterations = 1;
+  o.petsc_options = "-pc_type jacobi";
+  PoissonSolver solver(s.system.A, s.system.A_s, o, s.system.mean_weights);
+  Eigen::VectorXd q;
+  try {
+    solver.solve(s.b, q);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("DIVERGED_ITS"), std::string::npos) << e.what();
+  }
+}
+
+class PetscCavityRun : public eisph::testing::ScratchDirTest {};
+
+// The Re = 100 cavity at N = 30 in the steady mode (as read_case makes it)
+// with amg and with direct: the same steady state. Both stop when the steady
+// residual is below 1e-5 U^2/L; the pressure solves differ by the solver
+// tolerance (1e-10 of |b|), so the two runs take slightly different paths to
+// the same fixed point and stop at states within ~the steady tolerance of it.
+// Measured (printed): the centreline profiles differ by ~1e-7 of U; bound 1e-5 U.
+TEST_F(PetscCavityRun, AmgReachesTheDirectSteadyState) {
+  const auto file = write_file("cavity.toml", "[cavity]\nn = 30\n[fluid]\nnu = 0.01\n[time]\nmode = \"steady\"\n");
+  std::vector<Eigen::VectorXd> u_line, v_line;
+  std::vector<long> steps;
+  for (const char* kind : {"direct", "amg"}) {
+    const CaseConfig c = read_case(file, {std::string("solver.pressure_solver=") + kind});
+    EisphSolver solver(c);
+    StepResult r;
+    do r = solver.step();
+    while (r.steady_residual > c.time.steady_tolerance && solver.state().step < 2000);
+    ASSERT_LT(r.steady_residual, c.time.steady_tolerance) << kind << ": not steady";
+    steps.push_back(solver.state().step);
+    std::vector<SamplePoint> vertical, horizontal;
+    for (int k = 0; k <= 40; ++k) {
+      vertical.push_back({0.5, k / 40.0});
+      horizontal.push_back({k / 40.0, 0.5});
+    }
+    u_line.push_back(build_mls_interpolation(solver.particles(), solver.kernel(), vertical) * solver.state().u);
+    v_line.push_back(build_mls_interpolation(solver.particles(), solver.kernel(), horizontal) * solver.state().v);
+  }
+  const double du = (u_line[1] - u_line[0]).cwiseAbs().maxCoeff();
+  const double dv = (v_line[1] - v_line[0]).cwiseAbs().maxCoeff();
+  std::printf("cavity N = 30: steps direct %ld, amg %ld; max |du| %.2e, |dv| %.2e (U = 1)\n", steps[0], steps[1], du, dv);
+  EXPECT_LT(du, 1e-5);
+  EXPECT_LT(dv, 1e-5);
+}
+
+}  // namespace
+}  // namespace eisph
