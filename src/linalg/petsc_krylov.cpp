@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "linalg/petsc_error.hpp"
 
 namespace eisph {
@@ -16,7 +18,12 @@ namespace {
 
 const char* default_options(PressureSolver kind) {
   switch (kind) {
-    case PressureSolver::amg: return "-ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg";
+    // hypre's l1 Gauss-Seidel, forward down and backward up: 9 iterations a step against PETSc's
+    // default symmetric hybrid SOR's 8, each cheaper (cavity N = 110: 27 against 37 ms; N = 220:
+    // 124 against 173 ms a step), and hypre's choice for parallel runs.
+    case PressureSolver::amg:
+      return "-ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg "
+             "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel";
     case PressureSolver::gamg: return "-ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true";
     case PressureSolver::mumps: return "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps";
     default: throw std::invalid_argument(std::string("PetscKrylov: \"") + to_string(kind) + "\" is not a PETSc solver");
@@ -119,11 +126,10 @@ int PetscKrylov::finish(const char* what) {
   if (reason < 0) {
     PetscReal residual = 0;
     KSPGetResidualNorm(ksp_, &residual);
-    throw std::runtime_error(std::string("pressure solver: PETSc ") + describe() + " " + what + " stopped (" +
-                             KSPConvergedReasons[reason] + ") after " + std::to_string(iterations) +
-                             " iterations at residual " + std::to_string(residual) + ", tolerance " +
-                             std::to_string(tolerance_) + " of |b| (raise solver.max_iterations = " +
-                             std::to_string(max_iterations_) + ", or pass solver.petsc_options)");
+    throw std::runtime_error(fmt::format("pressure solver: PETSc {} {} stopped ({}) after {} iterations at residual "
+                                         "{:.3g}, tolerance {:.3g} of |b| (max_iterations {})",
+                                         describe(), what, KSPConvergedReasons[reason], iterations, residual,
+                                         tolerance_, max_iterations_));
   }
   return direct_ ? 0 : static_cast<int>(iterations);
 }

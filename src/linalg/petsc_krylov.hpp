@@ -7,6 +7,8 @@
 // petsc_options string overrides, and PETSC_OPTIONS in the environment
 // (full names: -pressure_ksp_monitor) overrides both:
 //   amg    -ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg
+//          -pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel
+//          -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel
 //   gamg   -ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true
 //   mumps  -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps
 // GMRES because the matrices are not symmetric; preconditioned on the right

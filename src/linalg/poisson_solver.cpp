@@ -114,7 +114,11 @@ Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, PoissonSolverOpti
   Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
   e[k] = 1.0;
   Eigen::VectorXd y = Eigen::VectorXd::Zero(A.rows());
-  krylov.solve(e, y);
+  try {
+    krylov.solve(e, y);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(std::string("set-up, the left null vector of A: ") + error.what());
+  }
   return y;
 }
 

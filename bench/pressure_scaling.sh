@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The pressure solvers on the Re = 1000 lid-driven cavity (steady mode, as
+# cases/cavity/re1000_n110.toml, with cavity.n = N) at growing N: set-up,
+# time per step, pressure-solve time and iterations per step, peak memory.
+#
+#   bench/pressure_scaling.sh [--n 110,220,440] [--solvers direct,amg,gamg] [--steps K]
+#                             [--out DIR] [--set KEY=VALUE]...
+#
+#   --n LIST        particles per side, default 110,220,440
+#   --solvers LIST  solver.pressure_solver values, default direct,amg,gamg;
+#                   NAME@KEY=VALUE adds a --set for that run only, e.g.
+#                   amg@solver.tolerance=1e-6
+#   --steps K       pseudo-time steps per run (time.max_steps), default 30;
+#                   per-step figures are what is measured, not the steady state
+#   --out DIR       results directory (default bench/out, git-ignored)
+#   --set K=V       passed to every run as --set K=V
+#
+# One run at a time, each under /usr/bin/time -v (peak RSS), `uptime` before
+# and after. Per-step times come from the run's summary.json (seconds_per_step,
+# seconds_per_step_by_phase.poisson_solve), set-up from setup_seconds (all of
+# it: particles, operators, the pressure solver) and pressure_solver.setup_seconds
+# (the LU factorisation, or the AMG hierarchy and the left null vector).
+# The table goes to the terminal and to OUT/pressure_scaling.md.
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="$REPO/bench/out"
+NS="110,220,440"
+SOLVERS="direct,amg,gamg"
+STEPS=30
+SETS=()
+while (($#)); do
+  case "$1" in
+    --n) NS="$2"; shift 2 ;;
+    --solvers) SOLVERS="$2"; shift 2 ;;
+    --steps) STEPS="$2"; shift 2 ;;
+    --out) OUT="$2"; shift 2 ;;
+    --set) SETS+=(--set "$2"); shift 2 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "pressure_scaling: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+EISPH="$REPO/build/eisph"
+[ -x "$EISPH" ] || "$REPO/scripts/setup.sh"
+mkdir -p "$OUT"
+TABLE="$OUT/pressure_scaling.md"
+{
+  echo "| N | particles | solver | set-up s (pressure) | ms / step | pressure ms / step | KSP it. / step | peak RSS MiB | load before -> after |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+} > "$TABLE"
+cat "$TABLE"
+IFS=, read -r -a ns <<< "$NS"
+IFS=, read -r -a solvers <<< "$SOLVERS"
+for n in "${ns[@]}"; do
+  for spec in "${solvers[@]}"; do
+    solver="${spec%%@*}"
+    extra=()
+    [[ "$spec" == *@* ]] && extra=(--set "${spec#*@}")
+    dir="$OUT/pressure_n${n}_${spec//[^A-Za-z0-9.=-]/_}"
+    rm -rf "$dir"
+    before="$(uptime | sed 's/.*load average: //' | cut -d, -f1)"
+    status=0
+    /usr/bin/time -v -o "$dir.time" "$EISPH" run "$REPO/cases/cavity/re1000_n110.toml" --out "$dir" \
+      --set "cavity.n=$n" --set "case.name=cavity_re1000_n$n" --set "solver.pressure_solver=$solver" \
+      --set "time.max_steps=$STEPS" "${extra[@]}" "${SETS[@]}" > "$dir.log" 2>&1 || status=$?
+    after="$(uptime | sed 's/.*load average: //' | cut -d, -f1)"
+    rss_kb="$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir.time")"
+    /usr/bin/python3 - "$dir/summary.json" "$n" "$spec" "$rss_kb" "$before" "$after" "$status" >> "$TABLE" <<'PY'
+import json, sys
+path, n, spec, rss, before, after, status = sys.argv[1:]
+try:
+    s = json.load(open(path))
+except OSError:
+    print(f"| {n} | | {spec} | run failed (status {status}) | | | | {int(rss) / 1024:.0f} | {before} -> {after} |")
+    sys.exit()
+p = s["pressure_solver"]
+particles = s["particles"]["total"]
+print(f"| {n} | {particles:,} | {spec} | {s['setup_seconds']:.2f} ({p['setup_seconds']:.2f}) | "
+      f"{1e3 * s['seconds_per_step']:.1f} | {1e3 * s['seconds_per_step_by_phase']['poisson_solve']:.1f} | "
+      f"{p['iterations_mean']:.1f} | {int(rss) / 1024:.0f} | {before} -> {after} |")
+PY
+    tail -1 "$TABLE"
+  done
+done
+echo "pressure_scaling: table in $TABLE (nproc $(nproc))"
