@@ -5,6 +5,9 @@
 # Re = 100 cavities to steady state, the long Lagrangian cavities: 30-60 s
 # each under the sanitizers; the Release run covers them, and their code paths
 # are in the short cavity tests). gmsh's own leak is suppressed (lsan.supp).
+# The tests that start PETSc (and so MPI) run apart, with the leaks openmpi
+# leaves at exit suppressed (lsan_petsc.supp); that needs LeakSanitizer's
+# slow unwinder, which the other tests are spared.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,6 +16,10 @@ ctest --test-dir build --output-on-failure -j2
 
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)" --target eisph_tests
+petsc_tests='^(PetscPressure|PetscCavityRun)\.'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
-  ctest --test-dir build-sanitize --output-on-failure -j2 -E '^(CavityRe100|LagrangianCavityLong)\.'
+  ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_petsc.supp":fast_unwind_on_malloc=0 \
+  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests"

@@ -52,6 +52,19 @@ const char* singular_options(PressureSolver kind) {
 class ScopedOptions {
  public:
   ScopedOptions(const std::string& text, const std::string& prefix) {
+    try {
+      insert(text, prefix);
+    } catch (...) {
+      clear();
+      throw;
+    }
+  }
+  ~ScopedOptions() { clear(); }
+  ScopedOptions(const ScopedOptions&) = delete;
+  ScopedOptions& operator=(const ScopedOptions&) = delete;
+
+ private:
+  void insert(const std::string& text, const std::string& prefix) {
     std::istringstream words(text);
     std::vector<std::string> tokens{std::istream_iterator<std::string>(words), {}};
     const auto is_name = [](const std::string& t) {
@@ -70,13 +83,11 @@ class ScopedOptions {
       if (!ours) set_.push_back(name);
     }
   }
-  ~ScopedOptions() {
+  void clear() {
     for (const std::string& name : set_) PetscOptionsClearValue(nullptr, name.c_str());
+    set_.clear();
   }
-  ScopedOptions(const ScopedOptions&) = delete;
-  ScopedOptions& operator=(const ScopedOptions&) = delete;
 
- private:
   std::vector<std::string> set_;  // the names this put in
 };
 
@@ -89,6 +100,15 @@ PetscKrylov::PetscKrylov(const PetscMatrix& A, const PoissonSolverOptions& optio
   if (null_space.constant) text += std::string(" ") + singular_options(options.kind);
   text += " " + options.petsc_options;
   const ScopedOptions scoped(text, options.petsc_prefix);
+  try {
+    set_up(options, null_space);
+  } catch (...) {
+    release();  // the destructor does not run after a constructor throws
+    throw;
+  }
+}
+
+void PetscKrylov::set_up(const PoissonSolverOptions& options, const PetscNullSpace& null_space) {
   petsc_check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
   petsc_check(KSPSetOptionsPrefix(ksp_, options.petsc_prefix.c_str()), "KSPSetOptionsPrefix");
   petsc_check(KSPSetOperators(ksp_, A_.get(), A_.get()), "KSPSetOperators");
@@ -102,7 +122,9 @@ PetscKrylov::PetscKrylov(const PetscMatrix& A, const PoissonSolverOptions& optio
   petsc_check(KSPSetUp(ksp_), "KSPSetUp (the preconditioner: AMG hierarchy or LU factors)");
 }
 
-PetscKrylov::~PetscKrylov() {
+PetscKrylov::~PetscKrylov() { release(); }
+
+void PetscKrylov::release() {
   if (ksp_ != nullptr) KSPDestroy(&ksp_);
   if (null_space_ != nullptr) MatNullSpaceDestroy(&null_space_);
   if (transpose_null_space_ != nullptr) MatNullSpaceDestroy(&transpose_null_space_);

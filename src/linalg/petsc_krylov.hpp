@@ -65,6 +65,8 @@ class PetscKrylov {
   std::string describe() const;            // "gmres + hypre", "preonly + lu (mumps)"
 
  private:
+  void set_up(const PoissonSolverOptions& options, const PetscNullSpace& null_space);
+  void release();
   void set_null_spaces(const Eigen::VectorXd& left_null);
   int finish(const char* what);
 

@@ -1,6 +1,7 @@
 #include "linalg/petsc_matrix.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "linalg/petsc_error.hpp"
@@ -13,6 +14,15 @@ PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A) {
   if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
   const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt> rows = A;  // CSR with PETSc's index type
   rows_ = static_cast<PetscInt>(rows.rows());
+  try {
+    fill(rows);
+  } catch (...) {
+    if (mat_ != nullptr) MatDestroy(&mat_);  // the destructor does not run after a constructor throws
+    throw;
+  }
+}
+
+void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows) {
   petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");
   petsc_check(MatSetSizes(mat_, PETSC_DECIDE, PETSC_DECIDE, rows_, rows_), "MatSetSizes");
   petsc_check(MatSetType(mat_, MATAIJ), "MatSetType");
@@ -23,7 +33,7 @@ PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A) {
   petsc_check(PetscLayoutGetRange(row_layout, &first, &end), "PetscLayoutGetRange");
   std::vector<PetscInt> diagonal(static_cast<std::size_t>(end - first)), off(diagonal.size());
   for (PetscInt r = first; r < end; ++r)
-    for (decltype(rows)::InnerIterator it(rows, r); it; ++it) {
+    for (std::remove_cvref_t<decltype(rows)>::InnerIterator it(rows, r); it; ++it) {
       const auto c = static_cast<PetscInt>(it.col());
       ++(c >= first && c < end ? diagonal : off)[static_cast<std::size_t>(r - first)];
     }

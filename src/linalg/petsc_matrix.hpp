@@ -28,6 +28,8 @@ class PetscMatrix {
   PetscInt rows() const { return rows_; }
 
  private:
+  void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
+
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;
 };
