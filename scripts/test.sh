@@ -8,6 +8,9 @@
 # The sanitizer build is -O1 -g1 (line tables, for the reports' stack traces):
 # its compile costs half the CPU of RelWithDebInfo's -O2 -g (poisson_solver.cpp
 # 49 s against 91 s), and the build is most of this script's time.
+# The tests that start PETSc (and so MPI) run apart, with the leaks openmpi
+# leaves at exit suppressed (lsan_petsc.supp); that needs LeakSanitizer's
+# slow unwinder, which the other tests are spared.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +20,10 @@ ctest --test-dir build --output-on-failure -j2
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)" --target eisph_tests
+petsc_tests='^(PetscPressure|PetscCavityRun)\.'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
-  ctest --test-dir build-sanitize --output-on-failure -j2 -E '^(CavityRe100|LagrangianCavityLong)\.'
+  ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_petsc.supp":fast_unwind_on_malloc=0 \
+  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests"
