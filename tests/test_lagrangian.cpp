@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "flow_test.hpp"
 #include "geometry/cavity.hpp"
@@ -58,6 +59,14 @@ Eigen::VectorXd sample(const FlowSolver& solver, const std::vector<SamplePoint>&
   return build_mls_interpolation(solver.particles(), solver.kernel(), pts, solver.inactive()) * field;
 }
 
+// The Lagrangian solvers' own accessors: the loss counts, and wcsph's
+// density deviation (0 for lisph).
+const LagrangianSolver& lagrangian(const FlowSolver& solver) { return dynamic_cast<const LagrangianSolver&>(solver); }
+double density_deviation(const FlowSolver& solver) {
+  const auto* wcsph = dynamic_cast<const WcsphSolver*>(&solver);
+  return wcsph ? wcsph->max_density_deviation() : 0;
+}
+
 void couette_start_up(SolverMethod method, double courant, double bound, WcsphScheme scheme = WcsphScheme::classic) {
   const double d = 0.1, U0 = 0.001, nu = 1e-3;
   CaseConfig c = couette_case(d, 0.1, d / 15, U0, nu, method, courant);
@@ -74,11 +83,11 @@ void couette_start_up(SolverMethod method, double courant, double bound, WcsphSc
       worst = std::max(worst, std::abs(u[static_cast<Eigen::Index>(k)] - couette_exact(pts[k].y, solver->state().time, U0, d, nu)));
     std::printf("%s Couette t = %.1f (%ld steps): max |u - u_exact| / U0 = %.2e, max |v| / U0 = %.1e, max |rho/rho0 - 1| = %.1e\n",
                 to_string(method), t, solver->state().step, worst / U0, v.cwiseAbs().maxCoeff() / U0,
-                solver->max_density_deviation());
+                density_deviation(*solver));
     EXPECT_LT(worst / U0, bound) << "t = " << t;
     EXPECT_LT(v.cwiseAbs().maxCoeff() / U0, 1e-3) << "t = " << t;  // no cross flow
   }
-  EXPECT_EQ(solver->particle_loss().crossed_wall, 0u);
+  EXPECT_EQ(lagrangian(*solver).particle_loss().crossed_wall, 0u);
 }
 
 // EISPH's bound on this case is 1 % (tests/test_channel_flows.cpp). The
@@ -130,7 +139,7 @@ CavityRun run_cavity(SolverMethod method, double courant, double until) {
   CavityRun run{make_flow_solver(cavity_case(20, 0.01, method, courant))};
   while (run.solver->state().time < until - 0.5 * run.solver->dt()) {
     run.solver->step();
-    run.max_density = std::max(run.max_density, run.solver->max_density_deviation());
+    run.max_density = std::max(run.max_density, density_deviation(*run.solver));
     if (auto* lisph = dynamic_cast<LisphSolver*>(run.solver.get())) {
       run.max_divergence = std::max(run.max_divergence, lisph->max_divergence());
       run.rms_divergence = std::max(run.rms_divergence, lisph->rms_divergence());
@@ -160,9 +169,9 @@ TEST(LagrangianCavity, LisphShortRunLosesNoParticleStaysNearlySolenoidalAndFollo
   const double eisph_div = rms_divergence(*eisph.solver);
   std::printf("lisph cavity: %ld steps to t = %.2f, lost %zu; |D u| L/U after projection: max %.2f, rms %.3f "
               "(eisph rms %.3f); centreline max |u - u_eisph| = %.3f U\n",
-              lisph.solver->state().step, t, lisph.solver->particle_loss().crossed_wall, lisph.max_divergence,
+              lisph.solver->state().step, t, lagrangian(*lisph.solver).particle_loss().crossed_wall, lisph.max_divergence,
               lisph.rms_divergence, eisph_div, diff);
-  EXPECT_EQ(lisph.solver->particle_loss().crossed_wall, 0u);
+  EXPECT_EQ(lagrangian(*lisph.solver).particle_loss().crossed_wall, 0u);
   EXPECT_LT(lisph.rms_divergence, 1.0);
   EXPECT_LT(diff, 0.1);
 }
@@ -181,9 +190,9 @@ TEST(LagrangianCavity, WcsphShortRunLosesNoParticleKeepsTheDensityAndFollowsEisp
   const double diff = max_difference(centre_profiles(*wcsph.solver), centre_profiles(*eisph.solver));
   std::printf("wcsph cavity: %ld steps to t = %.2f, lost %zu; max |rho/rho0 - 1| %.3f (at the end %.3f); centreline "
               "max |u - u_eisph| = %.3f U\n",
-              wcsph.solver->state().step, t, wcsph.solver->particle_loss().crossed_wall, wcsph.max_density,
-              wcsph.solver->max_density_deviation(), diff);
-  EXPECT_EQ(wcsph.solver->particle_loss().crossed_wall, 0u);
+              wcsph.solver->state().step, t, lagrangian(*wcsph.solver).particle_loss().crossed_wall, wcsph.max_density,
+              density_deviation(*wcsph.solver), diff);
+  EXPECT_EQ(lagrangian(*wcsph.solver).particle_loss().crossed_wall, 0u);
   EXPECT_LT(wcsph.max_density, 0.2);
   EXPECT_LT(diff, 0.1);
 }
@@ -213,7 +222,7 @@ LongRun long_cavity(SolverMethod method, double courant, double t) {
       speed = std::max(speed, std::hypot(run.solver->state().u[static_cast<Eigen::Index>(k)],
                                          run.solver->state().v[static_cast<Eigen::Index>(k)]));
   const LongRun r{run.solver->state().time, max_difference(a, b), speed, run.max_density,
-                  run.solver->particle_loss().crossed_wall, run.solver->particle_loss().pushed_off_wall};
+                  lagrangian(*run.solver).particle_loss().crossed_wall, lagrangian(*run.solver).particle_loss().pushed_off_wall};
   std::printf("%s C_t = %.2g cavity to t = %.2f (%ld steps): lost %zu, pushed off a wall %zu, max |u| %.3f U, "
               "max |rho/rho0 - 1| %.3f, centreline max |u - u_eisph| = %.3f U\n",
               to_string(method), courant, r.t, run.solver->state().step, r.lost, r.pushed, r.max_speed, r.max_density,
@@ -325,9 +334,9 @@ TEST(LagrangianCavity, LisphTakesOutAParticleAloneInAVoid) {
   for (std::size_t a = 0; a < ps.size(); ++a)
     if (a != centre && std::hypot(ps.x[a] - 0.5, ps.y[a] - 0.5) < support + 1e-9) inactive[a] = true, ++emptied;
   ASSERT_GT(emptied, 20u);  // the 28 or so neighbours of a lattice particle
-  solver->set_positions(ps.x, ps.y, inactive);
+  solver->set_placement({ps.x, ps.y, inactive, std::nullopt});
   ASSERT_NO_THROW(solver->step());
-  const ParticleLoss loss = solver->particle_loss();
+  const ParticleLoss loss = lagrangian(*solver).particle_loss();
   EXPECT_EQ(loss.isolated, 1u);
   EXPECT_TRUE(solver->inactive()[centre]);
   EXPECT_DOUBLE_EQ(loss.last_lost_x, 0.5);
@@ -409,18 +418,18 @@ TEST(LagrangianCavityLong, TvfRunsTheCavityLosesNoParticleAndFollowsEisph) {
   double early_density = 0;
   while (run.solver->state().time < t - 0.5 * run.solver->dt()) {
     run.solver->step();
-    run.max_density = std::max(run.max_density, run.solver->max_density_deviation());
+    run.max_density = std::max(run.max_density, density_deviation(*run.solver));
     if (run.solver->state().time < 0.2) early_density = run.max_density;
   }
   CavityRun eisph = run_cavity(SolverMethod::eisph, 0.2, t);
   const double diff = max_difference(centre_profiles(*run.solver), centre_profiles(*eisph.solver));
-  const ParticleLoss loss = run.solver->particle_loss();
+  const ParticleLoss loss = lagrangian(*run.solver).particle_loss();
   std::printf("tvf cavity 20 x 20 Re = 100 to t = %.2f (%ld steps): lost %zu, pushed off a wall %zu, max |rho/rho0 - 1| "
               "%.3f (t < 0.2 s: %.3f; at the end %.4f), centreline max |u - u_eisph| = %.3f U\n",
               run.solver->state().time, run.solver->state().step, loss.crossed_wall + loss.isolated, loss.pushed_off_wall,
-              run.max_density, early_density, run.solver->max_density_deviation(), diff);
+              run.max_density, early_density, density_deviation(*run.solver), diff);
   EXPECT_EQ(loss.crossed_wall + loss.isolated, 0u);
-  EXPECT_LT(run.solver->max_density_deviation(), 0.05);
+  EXPECT_LT(density_deviation(*run.solver), 0.05);
   EXPECT_LT(diff, 0.1);
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,14 +42,15 @@ std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
 
 // The MLS rows of `points` over the solver's active particles. Moving
-// particles can leave voids where a point has too few particles for the fit:
-// that point's row is empty and its value nan (`sampled` 0).
-SparseMatrix sampling_matrix(const FlowSolver& solver, const std::vector<SamplePoint>& points, std::vector<double>& sampled) {
+// particles (`particles_move`) can leave voids where a point has too few
+// particles for the fit: that point's row is empty and its value nan (`sampled` 0).
+SparseMatrix sampling_matrix(const FlowSolver& solver, bool particles_move, const std::vector<SamplePoint>& points,
+                             std::vector<double>& sampled) {
   sampled.assign(points.size(), 1.0);
   try {
     return build_mls_interpolation(solver.particles(), solver.kernel(), points, solver.inactive());
   } catch (const std::runtime_error&) {
-    if (!solver.particles_move()) throw;
+    if (!particles_move) throw;
   }
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -76,11 +78,12 @@ struct LineProbe {
   std::vector<SamplePoint> inside;  // the in-fluid points
   SparseMatrix interpolation;       // rows of the in-fluid points only
   std::vector<double> sampled;      // 0 where the fit failed (a void among moving particles)
+  bool particles_move = false;      // the interpolation is rebuilt at each sampling
 
   // The profile of `s`, a state on the solver's particles (the current one, or
   // the last good one after a blow-up).
   LineProfile sample(const FlowSolver& solver, const FlowState& s) {
-    if (solver.particles_move()) interpolation = sampling_matrix(solver, inside, sampled);
+    if (particles_move) interpolation = sampling_matrix(solver, particles_move, inside, sampled);
     LineProfile profile;
     const Eigen::VectorXd u = interpolation * s.u, v = interpolation * s.v, p = interpolation * s.p;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -161,8 +164,8 @@ Domain make_domain(const CaseConfig& config) {
   return d;
 }
 
-LineProbe make_line(const FlowSolver& solver, const Domain& domain, const ProfileLine& line) {
-  LineProbe probe{line.name, {}, {}, {}, {}, {}};
+LineProbe make_line(const FlowSolver& solver, bool particles_move, const Domain& domain, const ProfileLine& line) {
+  LineProbe probe{line.name, {}, {}, {}, {}, {}, particles_move};
   std::vector<SamplePoint>& inside = probe.inside;
   for (int k = 0; k < line.points; ++k) {
     const double s = static_cast<double>(k) / (line.points - 1);
@@ -172,7 +175,7 @@ LineProbe make_line(const FlowSolver& solver, const Domain& domain, const Profil
     probe.in_fluid.push_back(fluid ? 1.0 : 0.0);
     if (fluid) inside.push_back(pt);
   }
-  probe.interpolation = sampling_matrix(solver, inside, probe.sampled);
+  probe.interpolation = sampling_matrix(solver, particles_move, inside, probe.sampled);
   return probe;
 }
 
@@ -202,6 +205,7 @@ class CaseRun {
         domain_(make_domain(config)),
         solver_ptr_(make_flow_solver(config, std::move(domain_.particles), domain_.in_fluid)),
         solver_(*solver_ptr_),
+        method_(solver_.describe()),
         layout_hash_(particle_layout_hash(solver_.particles())),
         restart_step_(restart.empty() ? -1 : restore(restart)),
         snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
@@ -216,7 +220,7 @@ class CaseRun {
     const auto& particles = solver_.particles();
     std::transform(particles.kind.begin(), particles.kind.end(), kinds_.begin(),
                    [](ParticleKind k) { return static_cast<int>(k); });
-    for (const auto& line : config.output.lines) probes_.push_back(make_line(solver_, domain_, line));
+    for (const auto& line : config.output.lines) probes_.push_back(make_line(solver_, method_.particles_move, domain_, line));
     while (next_profile_time_ < config.output.profile_times.size() &&
            config.output.profile_times[next_profile_time_] < solver_.state().time + 1e-9 * config.time.end)
       ++next_profile_time_;  // a restart: times already passed
@@ -227,32 +231,19 @@ class CaseRun {
     ProgressReporter progress;
     progress.message(fmt::format("eisph {}: case '{}' from {}", EISPH_VERSION, c.name, c.file.string()));
     const auto& particles = solver_.particles();
+    const MethodDescription method = solver_.describe();
     progress.message(fmt::format(
         "  particles: {} ({} fluid, {} boundary, {} inlet, {} outlet, {} dummy), {} neighbour pairs{}; dt = {:.4e} s; "
         "set-up {:.2f} s (pressure solver '{}' {:.2f} s)",
         particles.size(), particles.count(ParticleKind::fluid), particles.count(ParticleKind::boundary),
         particles.count(ParticleKind::inlet), particles.count(ParticleKind::outlet), particles.count(ParticleKind::dummy),
-        solver_.neighbour_pairs(), solver_.particles_move() ? " (rebuilt every step)" : "", solver_.dt(), solver_.setup_seconds(),
-        c.solver.method == SolverMethod::lisph ? to_string(c.solver.lisph_pressure_solver) : to_string(c.solver.pressure_solver),
-        solver_.poisson_setup_seconds()));
+        solver_.neighbour_pairs(), method.neighbour_note, solver_.dt(), solver_.setup_seconds(), method.pressure_solver,
+        method.pressure_setup_seconds));
     progress.message(fmt::format("  projection {}, dummy velocity rule {}, wall pressure {}, outlet pressure {}; pressure level: {}; writing to {}",
-                                 c.solver.method == SolverMethod::eisph ? to_string(c.solver.projection)
-                                 : c.solver.method == SolverMethod::lisph ? "nonincremental (Cummins & Rudman)"
-                                                                          : (c.solver.wcsph_scheme == WcsphScheme::tvf ? "none (wcsph: transport-velocity formulation, p = rho0 c^2 (rho/rho0 - 1))" : "none (wcsph: Tait equation)"),
-                                 to_string(c.solver.dummy_velocity),
-                                 c.solver.method == SolverMethod::eisph ? to_string(c.solver.wall_pressure) : "copy",
-                                 to_string(c.solver.outlet_pressure),
-                                 c.solver.method == SolverMethod::wcsph ? "equation of state, p = 0 at rho0"
-                                 : solver_.pressure_singular()          ? "zero mean (closed domain)"
-                                                                        : "set by the outlet",
-                                 out_.string()));
-    progress.message(method_line());
-    if (c.solver.method == SolverMethod::eisph && c.solver.projection == ProjectionScheme::stabilised &&
-        !particles.uniform() && c.solver.pressure_stabilisation < mesh_default_pressure_stabilisation)
-      progress.message(fmt::format("  warning: non-uniform distribution with solver.pressure_stabilisation = {:.3g}: "
-                                   "below {:.3g} the stabilised projection blew up on every mesh tried (README, "
-                                   "'Non-uniform distributions')",
-                                   c.solver.pressure_stabilisation, mesh_default_pressure_stabilisation));
+                                 method.projection, to_string(c.solver.dummy_velocity), method.wall_pressure,
+                                 to_string(c.solver.outlet_pressure), method.pressure_level, out_.string()));
+    progress.message(method.method_line);
+    if (!method.warning.empty()) progress.message(method.warning);
 
     if (restart_step_ >= 0)
       progress.message(fmt::format("  restarted from step {}, t = {:.6g} s", restart_step_, solver_.state().time));
@@ -261,8 +252,9 @@ class CaseRun {
     write_snapshot(solver_.state());
     double next_snapshot = (std::floor(solver_.state().time / c.output.snapshot_interval + 1e-9) + 1) * c.output.snapshot_interval;
     FlowState last_good = solver_.state();
-    Placement last_good_placement;  // where a Lagrangian run's particles were at last_good
-    keep_placement(last_good_placement);
+    // Where moving particles were at last_good (the run returns to it after a
+    // blow-up or a failed step; see restore_placement).
+    std::optional<ParticlePlacement> last_good_placement = solver_.placement();
     const double blowup_speed = c.output.blowup_factor * solver_.reference_velocity();
     int status = run_ok;
     StepReport report;
@@ -276,7 +268,7 @@ class CaseRun {
     const auto time_left = [&] { return steady_mode ? std::numeric_limits<double>::infinity() : c.time.end - solver_.state().time; };
     while (time_left() > 1e-9 * c.time.end && (c.time.max_steps == 0 || solver_.state().step < c.time.max_steps)) {
       last_good = solver_.state();
-      keep_placement(last_good_placement);
+      last_good_placement = solver_.placement();
       StepResult r;
       try {
         r = solver_.step(next_landing_time() - solver_.state().time);
@@ -296,7 +288,7 @@ class CaseRun {
       report.steady_residual = r.steady_residual;
       report.pressure_iterations = r.poisson.iterations;
       report.pressure_residual = r.poisson.residual;
-      if (c.solver.method == SolverMethod::eisph && c.solver.momentum == MomentumScheme::semi_implicit) {
+      if (r.momentum_solved) {
         report.momentum_iterations = r.momentum.iterations;
         report.momentum_residual = r.momentum.residual;
       }
@@ -314,9 +306,7 @@ class CaseRun {
         status = run_diverged;
         break;
       }
-      // Moving particles: u^{n+1} - u^n is the material change Du/Dt dt, not
-      // zero at a steady state, so the steady stop is off.
-      const bool steady = !solver_.particles_move() && c.time.steady_tolerance > 0 && r.steady_residual < c.time.steady_tolerance;
+      const bool steady = method_.steady_stop && c.time.steady_tolerance > 0 && r.steady_residual < c.time.steady_tolerance;
       if (steady) {
         record_.steady = true;
         record_.steady_step = s.step;
@@ -351,7 +341,7 @@ class CaseRun {
     const double wall = progress.elapsed_seconds();
     analyse_shedding(progress);
     write_summary(final_state, wall);
-    if (solver_.particles_move()) progress.message(loss_line());
+    if (const std::string closing = solver_.record(steps_taken()).closing_line; !closing.empty()) progress.message(closing);
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
                                  record_.status, final_state.step, final_state.time, wall,
                                  1e3 * solver_.phase_times().total() / steps_taken(),
@@ -362,87 +352,19 @@ class CaseRun {
   }
 
  private:
-  // solver.method, its time-step rule and where C_t came from.
-  std::string method_line() const {
-    const auto& c = config_;
-    const std::string courant = fmt::format("C_t = {:g} ({})", c.time.courant,
-                                            c.time.courant_from_case ? "time.courant of the case" : "the method's default");
-    switch (c.solver.method) {
-      case SolverMethod::eisph: {
-        const bool implicit = c.solver.momentum == MomentumScheme::semi_implicit;
-        const std::string momentum =
-            implicit ? fmt::format("momentum semi-implicit ({}, solves to {:g})",
-                                   c.time.mode == TimeMode::steady ? "backward Euler" : to_string(c.time.scheme),
-                                   c.solver.momentum_tolerance)
-                     : std::string("momentum explicit (the paper's predictor)");
-        std::string step = c.time.step == TimeStepRule::eq22
-                               ? fmt::format("dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant)
-                               : implicit ? fmt::format("dt = min(CFL min s/|u|, d dx^2/nu) with CFL = {:g}, d = {:g}",
-                                                        c.time.cfl, c.time.viscous_number)
-                                          : fmt::format("dt = CFL min s/|u| with CFL = {:g} and eq. 22's viscous bound",
-                                                        c.time.cfl);
-        if (c.time.dt_max > 0) step += fmt::format(", at most {:g} s", c.time.dt_max);
-        if (c.time.mode == TimeMode::steady)
-          return fmt::format("  method eisph (particles fixed), steady mode: pseudo-time {}, Anderson acceleration "
-                             "(history {}); {}; at most {} steps",
-                             step, c.time.anderson_depth, momentum, c.time.max_steps);
-        return fmt::format("  method eisph (particles fixed), transient: {}; {}", step, momentum);
-      }
-      case SolverMethod::lisph:
-        return fmt::format("  method lisph (particles moving; neighbours, operators and pressure matrix rebuilt every "
-                           "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant);
-      case SolverMethod::wcsph:
-        return fmt::format("  method wcsph ({}, particles moving, c = {:g} m/s); dt = C_t min(0.4 h/(c + U), "
-                           "0.125 h^2/nu), {}",
-                           c.solver.wcsph_scheme == WcsphScheme::tvf ? "transport-velocity formulation" : "classic: Tait equation",
-                           c.solver.sound_speed, courant);
-    }
-    return {};
-  }
-
-  std::string loss_line() const {
-    const ParticleLoss loss = solver_.particle_loss();
-    const PhaseTimes& t = solver_.phase_times();
-    const double steps = steps_taken();
-    std::string text = fmt::format("  particles lost (crossed a wall): {}; alone in a void: {}; pushed off a wall: {}; closer than 0.1 dx "
-                                   "to a wall: {}; rebuild per step: neighbours+operators {:.3g} ms, factorisation {:.3g} ms, solve {:.3g} ms",
-                                   loss.crossed_wall, loss.isolated, loss.pushed_off_wall, loss.near_wall, 1e3 * t.neighbours_operators / steps,
-                                   1e3 * t.factorisation / steps, 1e3 * t.poisson_solve / steps);
-    if (solver_.method() == SolverMethod::wcsph)
-      text += fmt::format("; max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
-    if (loss.crossed_wall + loss.isolated > 0)
-      text += fmt::format("; the last lost was found at ({:.6g}, {:.6g}), t = {:.6g} s", loss.last_lost_x, loss.last_lost_y,
-                          loss.last_lost_time);
-    return text;
-  }
-
-  // Where a Lagrangian run's particles are: positions, inactive marks and loss
-  // counts (nothing is kept for fixed particles). The run loop keeps those of
-  // the last good state and, after a blow-up or a failed step, puts them back
-  // in the solver before anything is written, so that the snapshot, the
-  // checkpoint, the profiles, the forces, the surface pressure and the summary
-  // all see the last good state's values on that state's own positions. (The
-  // positions of the step that diverged, or of a step that threw half-way,
-  // are not where those values belong: an interpolation matrix, mirror point
-  // or wall fit built on them would sample the last good values in the wrong
-  // places.) A copy of the positions per step is small beside a Lagrangian
-  // step, which rebuilds its neighbours and operators.
-  struct Placement {
-    std::vector<double> x, y;
-    std::vector<bool> inactive;
-    ParticleLoss loss;
-  };
-  void keep_placement(Placement& placement) const {
-    if (!solver_.particles_move()) return;
-    placement.x = solver_.particles().x;
-    placement.y = solver_.particles().y;
-    placement.inactive = solver_.inactive();
-    placement.loss = solver_.particle_loss();
-  }
-  void restore_placement(const Placement& placement) {
-    if (!solver_.particles_move()) return;
-    solver_.set_positions(placement.x, placement.y, placement.inactive);
-    solver_.set_particle_loss(placement.loss);
+  // A Lagrangian run goes back to where its particles were at the last good
+  // state (`placement`: positions, inactive marks and loss counts; none for
+  // fixed particles) after a blow-up or a failed step, before anything is
+  // written, so that the snapshot, the checkpoint, the profiles, the forces,
+  // the surface pressure and the summary all see the last good state's values
+  // on that state's own positions. (The positions of the step that diverged,
+  // or of a step that threw half-way, are not where those values belong: an
+  // interpolation matrix, mirror point or wall fit built on them would sample
+  // the last good values in the wrong places.) A copy of the positions per
+  // step is small beside a Lagrangian step, which rebuilds its neighbours and
+  // operators.
+  void restore_placement(const std::optional<ParticlePlacement>& placement) {
+    if (placement) solver_.set_placement(*placement);
   }
 
   // Steps taken by this run (a restarted run started at restart_step_).
@@ -486,11 +408,11 @@ class CaseRun {
     checkpoint.u = values(s.u);
     checkpoint.v = values(s.v);
     checkpoint.p = values(s.p);
-    if (solver_.particles_move()) {  // version 2: the positions
+    if (const auto placement = solver_.placement()) {  // version 2: the positions
       checkpoint.method = static_cast<std::uint32_t>(solver_.method());
-      checkpoint.x = particles.x;
-      checkpoint.y = particles.y;
-      for (std::size_t a = 0; a < particles.size(); ++a) checkpoint.inactive.push_back(inactive[a] ? 1.0 : 0.0);
+      checkpoint.x = placement->x;
+      checkpoint.y = placement->y;
+      for (const bool out : placement->inactive) checkpoint.inactive.push_back(out ? 1.0 : 0.0);
     }
     write_checkpoint(out_ / "checkpoint.bin", checkpoint);
     last_snapshot_step_ = s.step;
@@ -502,7 +424,7 @@ class CaseRun {
     const double u = solver_.reference_velocity(), l = solver_.reference_length();
     const double dynamic = 0.5 * config_.fluid.rho * u * u * l;  // force scale per unit depth
     bool diagnosed = true;
-    if (solver_.particles_move()) {  // the MLS rows at the walls see the fluid particles where they are now
+    if (method_.particles_move) {  // the MLS rows at the walls see the fluid particles where they are now
       try {
         diagnostics_ = std::make_unique<SurfaceDiagnostics>(solver_.particles(), solver_.kernel(), config_.fluid.rho, config_.fluid.nu);
       } catch (const std::runtime_error&) {
@@ -525,15 +447,7 @@ class CaseRun {
         h.cl.push_back(f.y() / dynamic);
       }
     }
-    if (solver_.particles_move()) {
-      const ParticleLoss loss = solver_.particle_loss();
-      text += fmt::format("particles lost {} (alone in a void {}, pushed off a wall {}, near a wall {})", loss.crossed_wall,
-                          loss.isolated, loss.pushed_off_wall, loss.near_wall);
-      if (loss.crossed_wall + loss.isolated > 0)
-        text += fmt::format(", the last at ({:.4g}, {:.4g}), t = {:.4g} s", loss.last_lost_x, loss.last_lost_y, loss.last_lost_time);
-      if (solver_.method() == SolverMethod::wcsph) text += fmt::format(", max |rho/rho0 - 1| = {:.3g}", solver_.max_density_deviation());
-      text += "   ";
-    }
+    text += solver_.record(steps_taken()).log_text;
     if (mass_log_) {
       record_.mass = diagnostics_->mass_balance(s);
       mass_log_->row(fmt::format("{:.10g},{},{:.10g},{:.10g},{:.6e}", s.time, s.step, record_.mass.inflow,
@@ -649,14 +563,15 @@ class CaseRun {
                                      "than case '{}' ({} particles)",
                                      file.string(), c.case_name, c.particle_count, config_.name, particles.size()));
     const auto vec = [](const std::vector<double>& f) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()))); };
-    const bool moving = solver_.particles_move();
-    if (moving != !c.x.empty() || (moving && c.method != static_cast<std::uint32_t>(solver_.method())))
+    // A checkpoint holds positions if and only if the method's particles move.
+    const bool placed = solver_.placement().has_value();
+    if (placed != !c.x.empty() || (placed && c.method != static_cast<std::uint32_t>(solver_.method())))
       throw RestartError(fmt::format("checkpoint '{}' was written by another solver.method than this case's \"{}\"",
                                      file.string(), to_string(solver_.method())));
-    if (moving) {
-      std::vector<bool> inactive(c.inactive.size());
-      for (std::size_t a = 0; a < inactive.size(); ++a) inactive[a] = c.inactive[a] != 0.0;
-      solver_.set_positions(c.x, c.y, inactive);
+    if (placed) {
+      ParticlePlacement placement{c.x, c.y, std::vector<bool>(c.inactive.size()), std::nullopt};
+      for (std::size_t a = 0; a < c.inactive.size(); ++a) placement.inactive[a] = c.inactive[a] != 0.0;
+      solver_.set_placement(placement);
     }
     solver_.set_state({vec(c.u), vec(c.v), vec(c.p), c.time, c.step});
     return c.step;
@@ -709,17 +624,11 @@ class CaseRun {
           {"factorisation", times.factorisation / steps}}},
         {"particle_steps_per_second", static_cast<double>(particles.size()) * steps / std::max(1e-12, times.total())},
         {"pressure_solver",
-         {{"kind", config_.solver.method == SolverMethod::lisph ? to_string(config_.solver.lisph_pressure_solver)
-                                                                 : to_string(config_.solver.pressure_solver)},
-          {"unknowns", solver_.pressure_unknowns()},
-          {"setup_seconds", solver_.poisson_setup_seconds()},
+         {{"kind", method_.pressure_solver},
           {"iterations_mean", static_cast<double>(record_.poisson_iterations_total) / steps},
           {"iterations_max", record_.poisson_iterations_max},
           {"residual_max", record_.poisson_residual_max},
-          {"incompatible_source_max", record_.incompatible_max},
-          {"pressure_level", solver_.pressure_singular()
-                                 ? "closed domain: p fixed by zero mean over fluid particles; incompatible part of the source removed"
-                                 : "set by the outlet pressure"}}},
+          {"incompatible_source_max", record_.incompatible_max}}},
         {"momentum_solver",
          {{"kind", config_.solver.momentum == MomentumScheme::semi_implicit ? "BiCGSTAB, diagonal preconditioner"
                                                                                : "none (explicit predictor)"},
@@ -730,10 +639,9 @@ class CaseRun {
         {"scheme",
          {{"projection", to_string(config_.solver.projection)},
           {"dummy_velocity", to_string(config_.solver.dummy_velocity)},
-          {"wall_pressure", config_.solver.method == SolverMethod::eisph ? to_string(config_.solver.wall_pressure) : "copy"},
+          {"wall_pressure", method_.wall_pressure},
           {"outlet_pressure", to_string(config_.solver.outlet_pressure)},
           {"pressure_gradient", to_string(config_.solver.pressure_gradient)},
-          {"mirror_points_interpolated", solver_.interpolated_mirror_points()},
           {"courant", config_.time.courant},
           {"courant_from_case", config_.time.courant_from_case},
           {"momentum", to_string(config_.solver.momentum)},
@@ -761,16 +669,8 @@ class CaseRun {
                          {"Cd_pressure", f.pressure_x / dynamic}, {"Cd_viscous", f.viscous_x / dynamic},
                          {"Cl", f.y() / dynamic}};
     summary["forces"] = forces;
-    const ParticleLoss loss = solver_.particle_loss();
-    summary["particles_moving"] = solver_.particles_move();
-    summary["particles_lost"] = {{"crossed_wall", loss.crossed_wall}, {"isolated", loss.isolated},
-                                 {"pushed_off_wall", loss.pushed_off_wall}, {"near_wall_last_step", loss.near_wall}};
-    if (loss.crossed_wall + loss.isolated > 0)
-      summary["particles_lost"]["last_lost"] = {{"x", loss.last_lost_x}, {"y", loss.last_lost_y}, {"time", loss.last_lost_time}};
-    if (solver_.method() == SolverMethod::wcsph) {
-      summary["sound_speed"] = config_.solver.sound_speed;
-      summary["max_density_deviation"] = solver_.max_density_deviation();
-    }
+    summary["particles_moving"] = method_.particles_move;
+    summary.merge_patch(solver_.record(steps).summary);  // the method's own fields
     summary["force_coefficients_scale"] = "F / (0.5 rho U_ref^2 L_ref), per unit depth";
     if (!shedding_.empty()) summary["shedding"] = shedding_;
     if (mass_log_)
@@ -786,6 +686,7 @@ class CaseRun {
   Domain domain_;  // before the solver: a Lagrangian solver's loss test uses it
   std::unique_ptr<FlowSolver> solver_ptr_;
   FlowSolver& solver_;
+  MethodDescription method_;   // what the run loop may do with the method (its banner is described afresh in run())
   std::uint64_t layout_hash_;  // of the initial distribution
   long restart_step_;
   SnapshotSeries snapshots_;

@@ -341,8 +341,12 @@ StepResult EisphSolver::take_step(double max_dt) {
     grad_py_ = gradient_.y * state_.p;
   }
   double dt_p = dt_;
-  if (momentum_) result.momentum = implicit_predictor(dt_p);
-  else explicit_predictor();
+  if (momentum_) {
+    result.momentum = implicit_predictor(dt_p);
+    result.momentum_solved = true;
+  } else {
+    explicit_predictor();
+  }
   set_pressure_time(dt_p);
   times_.predictor += seconds_since(start);
 

@@ -69,12 +69,14 @@ class EisphSolver final : public FlowSolver {
   double reference_length() const override { return l_ref_; }
   const PhaseTimes& phase_times() const override { return times_; }
   double setup_seconds() const override { return setup_seconds_; }  // neighbours, operators, pressure solver
-  double poisson_setup_seconds() const override { return poisson_.setup_seconds(); }
-  std::size_t pressure_unknowns() const override { return boundary_.unknown_particles().size(); }
+  double poisson_setup_seconds() const { return poisson_.setup_seconds(); }
+  std::size_t pressure_unknowns() const { return boundary_.unknown_particles().size(); }
   const BoundaryConditions& boundary() const { return boundary_; }
-  std::size_t interpolated_mirror_points() const override { return boundary_.interpolated_mirror_points(); }
-  bool pressure_singular() const override { return poisson_.singular(); }
+  std::size_t interpolated_mirror_points() const { return boundary_.interpolated_mirror_points(); }
+  bool pressure_singular() const { return poisson_.singular(); }
   std::size_t neighbour_pairs() const override { return pairs_.size(); }
+  MethodDescription describe() const override;   // solver/method_reports.cpp
+  MethodRecord record(double steps) const override;
   // Gradient correction: rows whose moment matrix was near-singular and kept grad W.
   std::size_t uncorrected_gradient_rows() const { return operators_.uncorrected_rows; }
   // Steady mode: accelerated states dropped by the safeguard.

@@ -15,8 +15,8 @@ const std::vector<bool>& FlowSolver::inactive() const {
   return none;
 }
 
-void FlowSolver::set_positions(const std::vector<double>&, const std::vector<double>&, const std::vector<bool>&) {
-  throw std::logic_error("set_positions: this method's particles do not move");
+void FlowSolver::set_placement(const ParticlePlacement&) {
+  throw std::logic_error("set_placement: this method's particles do not move");
 }
 
 std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,6 +24,7 @@
 #include "linalg/poisson_solver.hpp"
 #include "solver/implicit_momentum.hpp"
 #include "particles/particle_set.hpp"
+#include "solver/method_report.hpp"
 
 namespace eisph {
 
@@ -42,6 +44,7 @@ struct StepResult {
   PoissonSolveStats poisson;
   MomentumSolveStats momentum;  // semi-implicit momentum: both components' solves
   double dt = 0;                // the step taken
+  bool momentum_solved = false;  // semi-implicit momentum: `momentum` holds its solves
 };
 
 // Wall-clock seconds spent in each fractional step, summed over the run.
@@ -54,18 +57,6 @@ struct PhaseTimes {
   double total() const {
     return predictor + poisson_rhs + poisson_solve + projection + neighbours_operators + factorisation;
   }
-};
-
-// Particle losses of a Lagrangian run (zero for eisph).
-struct ParticleLoss {
-  std::size_t crossed_wall = 0;  // fluid particles found outside the fluid region (taken out)
-  std::size_t near_wall = 0;     // fluid particles closer than 0.1 dx to a wall particle, at the last step
-  std::size_t pushed_off_wall = 0;  // corrections of the wall guard (solver/wall_guard.hpp), summed over the run
-  // Fluid particles taken out because no other particle was within their
-  // support (alone in a void; lisph: a zero row and column of the pressure matrix).
-  std::size_t isolated = 0;
-  // Where and when the last lost particle was found (NaN while none is lost).
-  double last_lost_x = std::numeric_limits<double>::quiet_NaN(), last_lost_y = last_lost_x, last_lost_time = last_lost_x;
 };
 
 // Wall-clock seconds since `start` (the solvers' phase timers).
@@ -85,32 +76,29 @@ class FlowSolver {
   StepResult step(double max_dt = std::numeric_limits<double>::infinity()) { return take_step(max_dt); }
 
   virtual SolverMethod method() const = 0;
-  virtual bool particles_move() const { return false; }
   virtual const ParticleSet& particles() const = 0;
   virtual const QuarticKernel& kernel() const = 0;
   virtual const FlowState& state() const = 0;
   virtual void set_state(FlowState state) = 0;
-  // Lagrangian restart: positions and the inactive marks (all particles).
-  virtual void set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<bool>& inactive);
   virtual double dt() const = 0;
   virtual double reference_velocity() const = 0;
   virtual double reference_length() const = 0;
   virtual const PhaseTimes& phase_times() const = 0;
   virtual double setup_seconds() const = 0;
-  virtual double poisson_setup_seconds() const = 0;  // eisph: once; lisph: the last step's
-  virtual std::size_t pressure_unknowns() const = 0;
-  virtual bool pressure_singular() const = 0;
   virtual std::size_t neighbour_pairs() const = 0;
-  virtual std::size_t interpolated_mirror_points() const = 0;
-  virtual ParticleLoss particle_loss() const { return {}; }
-  // Lagrangian methods: puts back the loss counts of an earlier step (with
-  // set_positions, when a run returns to its last good state after a blow-up).
-  virtual void set_particle_loss(const ParticleLoss&) {}
   // One flag per particle: true for a particle taken out of the equations.
   virtual const std::vector<bool>& inactive() const;
-  // max_a |rho_a / rho0 - 1| over fluid particles (wcsph; 0 for the others).
-  virtual double max_density_deviation() const { return 0; }
+
+  // The method in its own words for the run loop (solver/method_report.hpp):
+  // its banner and what the loop may do with it; its diagnostics at the
+  // current state, `steps` the steps this run has taken.
+  virtual MethodDescription describe() const = 0;
+  virtual MethodRecord record(double steps) const = 0;
+  // Restart data beyond the flow state: where the particles are (none when
+  // they are fixed), and putting them back (a restart, or a return to the
+  // last good state after a blow-up; throws std::logic_error for fixed particles).
+  virtual std::optional<ParticlePlacement> placement() const { return std::nullopt; }
+  virtual void set_placement(const ParticlePlacement& placement);
 
  protected:
   virtual StepResult take_step(double max_dt) = 0;

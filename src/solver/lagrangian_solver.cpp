@@ -48,6 +48,15 @@ void LagrangianSolver::set_positions(const std::vector<double>& x, const std::ve
   loss_.crossed_wall = static_cast<std::size_t>(std::count(inactive_.begin(), inactive_.end(), true));
 }
 
+std::optional<ParticlePlacement> LagrangianSolver::placement() const {
+  return ParticlePlacement{particles_.x, particles_.y, inactive_, loss_};
+}
+
+void LagrangianSolver::set_placement(const ParticlePlacement& placement) {
+  set_positions(placement.x, placement.y, placement.inactive);
+  if (placement.loss) loss_ = *placement.loss;
+}
+
 void LagrangianSolver::end_of_step() {
   state_.time += dt_;
   ++state_.step;

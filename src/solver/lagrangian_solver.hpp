@@ -7,6 +7,8 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/flow_solver.hpp"
@@ -17,7 +19,6 @@ namespace eisph {
 
 class LagrangianSolver : public FlowSolver {
  public:
-  bool particles_move() const override { return true; }
   const ParticleSet& particles() const override { return particles_; }
   const QuarticKernel& kernel() const override { return kernel_; }
   const FlowState& state() const override { return state_; }
@@ -25,17 +26,18 @@ class LagrangianSolver : public FlowSolver {
   // A restart's positions and inactive marks; the inactive particles are
   // counted as crossed_wall (a checkpoint does not say why each was taken out).
   void set_positions(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<bool>& inactive) override;
+                     const std::vector<bool>& inactive);
   double dt() const override { return dt_; }
   double reference_velocity() const override { return u_ref_; }
   double reference_length() const override { return l_ref_; }
   const PhaseTimes& phase_times() const override { return times_; }
   double setup_seconds() const override { return setup_seconds_; }
   std::size_t neighbour_pairs() const override { return pair_count_; }
-  std::size_t interpolated_mirror_points() const override { return interpolated_mirrors_; }
-  ParticleLoss particle_loss() const override { return loss_; }
-  void set_particle_loss(const ParticleLoss& loss) override { loss_ = loss; }
+  std::size_t interpolated_mirror_points() const { return interpolated_mirrors_; }
+  ParticleLoss particle_loss() const { return loss_; }
   const std::vector<bool>& inactive() const override { return inactive_; }
+  std::optional<ParticlePlacement> placement() const override;
+  void set_placement(const ParticlePlacement& placement) override;  // set_positions, then the loss counts if given
 
  protected:
   // The case's particles (made by the app, geometry/case_particles.hpp), its
@@ -46,6 +48,9 @@ class LagrangianSolver : public FlowSolver {
   // The wall guard and the loss test after the positions' update (the last
   // act of every step); the state's time and step advance by one dt.
   void end_of_step();
+  // The run loop's record of the particle losses (solver/method_reports.cpp),
+  // with a method's own text added to the log line and the closing line.
+  MethodRecord loss_record(double steps, const std::string& log_extra, const std::string& closing_extra) const;
   // Setup done: the seconds since construction began.
   void finish_setup();
   // 1 on the fluid particles of `ps`, 0 elsewhere.

@@ -93,9 +93,11 @@ class LisphSolver final : public LagrangianSolver {
 
 
   SolverMethod method() const override { return SolverMethod::lisph; }
-  double poisson_setup_seconds() const override { return poisson_setup_seconds_; }
-  std::size_t pressure_unknowns() const override { return unknowns_; }
-  bool pressure_singular() const override { return singular_; }
+  double poisson_setup_seconds() const { return poisson_setup_seconds_; }
+  std::size_t pressure_unknowns() const { return unknowns_; }
+  bool pressure_singular() const { return singular_; }
+  MethodDescription describe() const override;   // solver/method_reports.cpp
+  MethodRecord record(double steps) const override;
   // max over fluid particles of |D u^{n+1}| L_ref / U_ref after the last
   // projection (D at the step's x*).
   double max_divergence() const { return max_divergence_; }

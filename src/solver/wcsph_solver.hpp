@@ -133,10 +133,12 @@ class WcsphSolver final : public LagrangianSolver {
 
   SolverMethod method() const override { return SolverMethod::wcsph; }
   void set_state(FlowState state) override;  // rho from p by the inverse Tait law
-  double poisson_setup_seconds() const override { return 0; }
-  std::size_t pressure_unknowns() const override { return 0; }
-  bool pressure_singular() const override { return false; }
-  double max_density_deviation() const override;
+  double poisson_setup_seconds() const { return 0; }
+  std::size_t pressure_unknowns() const { return 0; }
+  bool pressure_singular() const { return false; }
+  double max_density_deviation() const;  // max_a |rho_a / rho0 - 1| over fluid particles
+  MethodDescription describe() const override;   // solver/method_reports.cpp
+  MethodRecord record(double steps) const override;
   double sound_speed() const { return c_; }
   const Eigen::VectorXd& density() const { return rho_; }
 
