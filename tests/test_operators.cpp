@@ -238,7 +238,7 @@ TEST_F(OperatorLaplacian, NormalisedIsExactForQuadraticsOnEveryRowOfTheLattice) 
   // point-symmetric, so L (x^2 + 2 y^2) = 6 and L (x y) = 0 exactly, where the
   // plain Laplacian gives 6 Lambda = 6 (1 - 6.22e-3) (previous test).
   const auto& L = lat();
-  const SparseMatrix lap = build_laplacian(L.particles, L.pairs, eta_over_h, true);
+  const SparseMatrix lap = build_laplacian(L.particles, L.pairs, eta_over_h, LaplacianCorrection::normalised);
   const Eigen::VectorXd quadratic = lap * sample(L.particles, [](double x, double y) { return x * x + 2 * y * y; });
   const Eigen::VectorXd mixed = lap * sample(L.particles, [](double x, double y) { return x * y - 0.4 * x + y; });
   std::size_t rows = 0;

@@ -13,9 +13,7 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
   ops.pairs = find_neighbour_pairs(particles, kernel.h_over_dx);
   if (volumes == VolumeRule::kernel_sum_if_non_uniform && !particles.uniform())
     assign_kernel_sum_volumes(particles, ops.pairs, kernel.h_over_dx);
-  ops.laplacian = build_laplacian(particles, ops.pairs, kernel.eta_over_h,
-                                  kernel.laplacian_correction != LaplacianCorrection::none,
-                                  kernel.laplacian_correction == LaplacianCorrection::consistent);
+  ops.laplacian = build_laplacian(particles, ops.pairs, kernel.eta_over_h, kernel.laplacian_correction);
   if (kernel.gradient_correction == GradientCorrection::linear)
     ops.uncorrected_rows = correct_kernel_gradients(particles, ops.pairs);
   ops.divergence = build_divergence(particles, ops.pairs);

@@ -76,7 +76,9 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 }
 
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
-                             bool normalised, bool linear) {
+                             LaplacianCorrection correction) {
+  const bool normalised = correction != LaplacianCorrection::none;
+  const bool linear = correction == LaplacianCorrection::consistent;
   const auto& V = particles.volume;
   std::vector<double> scale(particles.size(), 1.0);
   const auto morris = [&](std::size_t k, std::size_t b) {
@@ -109,9 +111,11 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
       mu_x[a] = (myy * lx - myx * ly) / det;
       mu_y[a] = (-mxy * lx + mxx * ly) / det;
     }
+  // The row a of pair k is looked up only for the linear correction.
   const auto coefficient = [&](std::size_t k, std::size_t b) {
+    if (!linear) return morris(k, b);
     const auto a = static_cast<std::size_t>(std::upper_bound(pairs.offset.begin(), pairs.offset.end(), k) - pairs.offset.begin() - 1);
-    return morris(k, b) + (linear ? V[b] * (mu_x[a] * pairs.gx[k] + mu_y[a] * pairs.gy[k]) : 0.0);
+    return morris(k, b) + V[b] * (mu_x[a] * pairs.gx[k] + mu_y[a] * pairs.gy[k]);
   };
   if (normalised)
     for (std::size_t a = 0; a < particles.size(); ++a) {

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 
 #include "neighbours/neighbour_pairs.hpp"
+#include "operators/operator_options.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
@@ -43,10 +44,11 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 // with eta_ab = eta_over_h h_ab. Viscous term: nu * L. Pressure Laplacian: L
 // (lap p = rho/dt div u*). Built from the kernel's own gradients: call it
 // before correct_kernel_gradients().
+// correction (operators/operator_options.hpp):
 // normalised: each row a scaled by 4 / sum_b c_ab r_ab^2, so that
 // L |x - x_a|^2 = 4 = lap |x - x_a|^2 exactly (on a full symmetric support,
 // a lattice's, L is then exact for every quadratic).
-// linear: each row first made exact for linear fields, c_ab -> c_ab +
+// consistent: each row first made exact for linear fields, c_ab -> c_ab +
 // V_b mu_a . grad_a W_ab with mu_a = M_a^-T (sum_b c_ab x_ab), M_a the moment
 // matrix of the Bonet-Lok gradient, i.e. L - (L x)_a . G~_a: the plain row's
 // first moment, sum_b c_ab x_ab, is O(1/h) wherever the support is not
@@ -54,7 +56,7 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 // at 1-2 dx from the cylinder), so L u there carries a spurious
 // O(du/dn / h); rows with a near-singular M are left plain. Then normalised.
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
-                             bool normalised = false, bool linear = false);
+                             LaplacianCorrection correction = LaplacianCorrection::none);
 
 // Particle volumes of a non-uniform distribution, eq. 23:
 //   V_a = 1 / sum_b W_ab    (b over the neighbours and a itself, W_aa = W(0, h_a))
