@@ -4,7 +4,7 @@
 # time per step, pressure-solve time and iterations per step, peak memory.
 #
 #   bench/pressure_scaling.sh [--n 110,220,440] [--solvers direct,amg,gamg] [--steps K]
-#                             [--out DIR] [--set KEY=VALUE]...
+#                             [--ranks 1,2] [--out DIR] [--set KEY=VALUE]...
 #
 #   --n LIST        particles per side, default 110,220,440
 #   --solvers LIST  solver.pressure_solver values, default direct,amg,gamg;
@@ -12,6 +12,10 @@
 #                   amg@solver.tolerance=1e-6
 #   --steps K       pseudo-time steps per run (time.max_steps), default 30;
 #                   per-step figures are what is measured, not the steady state
+#   --ranks LIST    MPI rank counts, default 1: each run on R > 1 ranks is
+#                   `mpirun -np R build/eisph run ...` (app/parallel_run.hpp:
+#                   the serial solvers are mapped onto distributed ones; the
+#                   momentum column says which solver ran)
 #   --out DIR       results directory (default bench/out, git-ignored)
 #   --set K=V       passed to every run as --set K=V
 #
@@ -26,6 +30,7 @@ set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="$REPO/bench/out"
 NS="110,220,440"
+RANKS="1"
 SOLVERS="direct,amg,gamg"
 STEPS=30
 SETS=()
@@ -34,6 +39,7 @@ while (($#)); do
     --n) NS="$2"; shift 2 ;;
     --solvers) SOLVERS="$2"; shift 2 ;;
     --steps) STEPS="$2"; shift 2 ;;
+    --ranks) RANKS="$2"; shift 2 ;;
     --out) OUT="$2"; shift 2 ;;
     --set) SETS+=(--set "$2"); shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
@@ -45,41 +51,50 @@ EISPH="$REPO/build/eisph"
 mkdir -p "$OUT"
 TABLE="$OUT/pressure_scaling.md"
 {
-  echo "| N | particles | solver | set-up s (pressure) | ms / step | pressure ms / step | KSP it. / step | peak RSS MiB | load before -> after |"
-  echo "|---|---|---|---|---|---|---|---|---|"
+  echo "| N | particles | ranks | solver | momentum | set-up s (pressure) | ms / step | pressure ms / step | predictor ms / step | KSP it. / step | peak RSS MiB (a rank) | load before -> after |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 } > "$TABLE"
 cat "$TABLE"
 IFS=, read -r -a ns <<< "$NS"
 IFS=, read -r -a solvers <<< "$SOLVERS"
+IFS=, read -r -a rank_counts <<< "$RANKS"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 for n in "${ns[@]}"; do
+  for ranks in "${rank_counts[@]}"; do
   for spec in "${solvers[@]}"; do
     solver="${spec%%@*}"
     extra=()
     [[ "$spec" == *@* ]] && extra=(--set "${spec#*@}")
-    dir="$OUT/pressure_n${n}_${spec//[^A-Za-z0-9.=-]/_}"
+    dir="$OUT/pressure_n${n}_r${ranks}_${spec//[^A-Za-z0-9.=-]/_}"
+    launch=()
+    ((ranks > 1)) && launch=(mpirun -np "$ranks")
     rm -rf "$dir"
     before="$(uptime | sed 's/.*load average: //' | cut -d, -f1)"
     status=0
-    /usr/bin/time -v -o "$dir.time" "$EISPH" run "$REPO/cases/cavity/re1000_n110.toml" --out "$dir" \
+    /usr/bin/time -v -o "$dir.time" "${launch[@]}" "$EISPH" run "$REPO/cases/cavity/re1000_n110.toml" --out "$dir" \
       --set "cavity.n=$n" --set "case.name=cavity_re1000_n$n" --set "solver.pressure_solver=$solver" \
       --set "time.max_steps=$STEPS" "${extra[@]}" "${SETS[@]}" > "$dir.log" 2>&1 || status=$?
     after="$(uptime | sed 's/.*load average: //' | cut -d, -f1)"
     rss_kb="$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir.time")"
-    /usr/bin/python3 - "$dir/summary.json" "$n" "$spec" "$rss_kb" "$before" "$after" "$status" >> "$TABLE" <<'PY'
+    /usr/bin/python3 - "$dir/summary.json" "$n" "$spec" "$rss_kb" "$before" "$after" "$status" "$ranks" >> "$TABLE" <<'PY'
 import json, sys
-path, n, spec, rss, before, after, status = sys.argv[1:]
+path, n, spec, rss, before, after, status, ranks = sys.argv[1:]
 try:
     s = json.load(open(path))
 except OSError:
-    print(f"| {n} | | {spec} | run failed (status {status}) | | | | {int(rss) / 1024:.0f} | {before} -> {after} |")
+    print(f"| {n} | | {ranks} | {spec} | | run failed (status {status}) | | | | | {int(rss) / 1024:.0f} | {before} -> {after} |")
     sys.exit()
 p = s["pressure_solver"]
+phase = s["seconds_per_step_by_phase"]
+momentum = "petsc" if s["momentum_solver"]["kind"].startswith("PETSc") else "eigen"
 particles = s["particles"]["total"]
-print(f"| {n} | {particles:,} | {spec} | {s['setup_seconds']:.2f} ({p['setup_seconds']:.2f}) | "
-      f"{1e3 * s['seconds_per_step']:.1f} | {1e3 * s['seconds_per_step_by_phase']['poisson_solve']:.1f} | "
+print(f"| {n} | {particles:,} | {s.get('mpi_ranks', 1)} | {p['kind']}{spec[len(spec.split('@')[0]):]} | {momentum} | "
+      f"{s['setup_seconds']:.2f} ({p['setup_seconds']:.2f}) | "
+      f"{1e3 * s['seconds_per_step']:.1f} | {1e3 * phase['poisson_solve']:.1f} | {1e3 * phase['predictor']:.1f} | "
       f"{p['iterations_mean']:.1f} | {int(rss) / 1024:.0f} | {before} -> {after} |")
 PY
     tail -1 "$TABLE"
+  done
   done
 done
 echo "pressure_scaling: table in $TABLE (nproc $(nproc))"

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-          libmuparser-dev libgmsh-dev gmsh petsc-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib)
+          libmuparser-dev libgmsh-dev gmsh petsc-dev openmpi-bin libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

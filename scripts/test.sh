@@ -10,7 +10,9 @@
 # 49 s against 91 s), and the build is most of this script's time.
 # The tests that start PETSc (and so MPI) run apart, with the leaks openmpi
 # leaves at exit suppressed (lsan_petsc.supp); that needs LeakSanitizer's
-# slow unwinder, which the other tests are spared.
+# slow unwinder, which the other tests are spared. The 3-rank PETSc tests run
+# in Release only (under the sanitizers 3 ranks on 2 cores took 118 s; the
+# 2-rank tests and the whole-run comparison, 2 and 3 ranks, run here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,12 +21,13 @@ ctest --test-dir build --output-on-failure -j2
 
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
-cmake --build build-sanitize -j"$(nproc)" --target eisph_tests
-# (lisph's default pressure solve is PETSc's amg: its tests start PETSc too)
-petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles)'
+cmake --build build-sanitize -j"$(nproc)" --target eisph_tests eisph
+# (lisph's default pressure solve is PETSc's amg: its tests start PETSc too;
+# Mpi*: the multi-rank tests, under mpirun)
+petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi)'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_petsc.supp":fast_unwind_on_malloc=0 \
-  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests"
+  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests" -E '^MpiRanks3\.'

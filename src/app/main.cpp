@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/parallel_run.hpp"
 #include "app/run_case.hpp"
 #include "case/case_reader.hpp"
 #include "geometry/channel.hpp"
@@ -27,13 +28,24 @@ int launched_ranks() {
 
 int main(int argc, char** argv) {
   // PETSc (the amg, gamg and mumps pressure solvers) starts on first use and
-  // is finalised when main returns.
+  // is finalised when main returns. Under mpirun -np N (N > 1) it starts now,
+  // on every rank (app/parallel_run.hpp); rank 0 prints and writes, the
+  // others compute the same run in step and stay silent.
   const eisph::PetscSession petsc;
   if (launched_ranks() > 1) {
-    std::fprintf(stderr, "eisph: started on %d MPI ranks: eisph runs on one rank so far "
-                         "(mpirun -np > 1 is not supported yet)\n", launched_ranks());
-    return 2;
+    try {
+      eisph::petsc_require();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "eisph: error: %s\n", e.what());
+      return 1;
+    }
   }
+  const bool root = eisph::process_rank() == 0;
+  if (!root && std::freopen("/dev/null", "w", stdout) == nullptr) return 1;
+  const auto fail = [root](const char* prefix, const char* what, int status) {
+    if (root) std::fprintf(stderr, "eisph: %s%s\n", prefix, what);
+    return status;
+  };
   CLI::App app{"eisph: Eulerian incompressible SPH solver for internal flows"};
   app.set_version_flag("--version", std::string("eisph ") + EISPH_VERSION);
   app.require_subcommand(1);
@@ -51,29 +63,28 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
+    const int status = root ? app.exit(e) : e.get_exit_code();
     return status == 0 ? 0 : 2;
   }
 
   eisph::CaseConfig config;
+  std::vector<std::string> parallel_notes;
   try {
     config = eisph::read_case(case_file, overrides);
+    parallel_notes = eisph::distribute_linear_solvers(config, eisph::process_count());
   } catch (const eisph::CaseError& e) {
-    std::fprintf(stderr, "eisph: %s\n", e.what());
-    return 2;
+    return fail("", e.what(), 2);
   }
+  for (const std::string& note : parallel_notes) std::printf("%s\n", note.c_str());
   try {
     const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / config.name : std::filesystem::path(out_dir);
     return eisph::run_case(config, out, restart);
   } catch (const eisph::GeometryError& e) {
     // Bad input found when the particles are made (a [mesh] case's mesh, say).
-    std::fprintf(stderr, "eisph: %s\n", e.what());
-    return 2;
+    return fail("", e.what(), 2);
   } catch (const eisph::RestartError& e) {
-    std::fprintf(stderr, "eisph: %s\n", e.what());
-    return 2;
+    return fail("", e.what(), 2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "eisph: error: %s\n", e.what());
-    return 1;
+    return fail("error: ", e.what(), 1);
   }
 }

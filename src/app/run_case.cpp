@@ -28,6 +28,7 @@
 #include "io/checkpoint.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_output.hpp"
+#include "linalg/petsc_session.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/method_record.hpp"
@@ -204,6 +205,7 @@ class CaseRun {
   CaseRun(const CaseConfig& config, fs::path out, const fs::path& restart)
       : config_(config),
         out_(std::move(out)),
+        writes_(process_rank() == 0),
         domain_(make_domain(config)),
         solver_ptr_(make_flow_solver(config, std::move(domain_.particles), domain_.in_fluid)),
         solver_(*solver_ptr_),
@@ -213,9 +215,11 @@ class CaseRun {
         snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
         kinds_(solver_.particles().size()),
         diagnostics_(std::make_unique<SurfaceDiagnostics>(solver_.particles(), solver_.kernel(), config.fluid.rho, config.fluid.nu)),
-        forces_log_(out_ / "forces.csv",
-                    "time,step,group,Fx_pressure,Fy_pressure,Fx_viscous,Fy_viscous,Fx,Fy,Cd,Cl", restart_step_ >= 0),
-        mass_log_(diagnostics_->has_open_boundaries()
+        forces_log_(writes_ ? std::make_unique<CsvLog>(out_ / "forces.csv",
+                                                       "time,step,group,Fx_pressure,Fy_pressure,Fx_viscous,Fy_viscous,Fx,Fy,Cd,Cl",
+                                                       restart_step_ >= 0)
+                            : nullptr),
+        mass_log_(writes_ && diagnostics_->has_open_boundaries()
                       ? std::make_unique<CsvLog>(out_ / "mass_balance.csv", "time,step,inflow,outflow,imbalance",
                                                  restart_step_ >= 0)
                       : nullptr),
@@ -231,7 +235,7 @@ class CaseRun {
 
   int run() {
     const auto& c = config_;
-    ProgressReporter progress;
+    ProgressReporter progress(stdout, writes_ ? stderr : nullptr);  // (the other ranks' stdout is /dev/null: app/main.cpp)
     progress.message(fmt::format("eisph {}: case '{}' from {}", EISPH_VERSION, c.name, c.file.string()));
     const auto& particles = solver_.particles();
     const MethodDescription method = solver_.describe();
@@ -327,7 +331,7 @@ class CaseRun {
         next_snapshot += c.output.snapshot_interval;
       }
       if (steady) break;
-      if (stop_signal != 0) {
+      if (on_any_process(stop_signal != 0)) {  // every rank stops at the same step
         progress.log_line(report);
         progress.message(fmt::format("eisph: stopped by signal {} at step {}; writing the outputs", stop_signal.load(), s.step));
         record_.status = "interrupted";
@@ -387,7 +391,7 @@ class CaseRun {
                                  w->start, w->end, w->change, w->spread,
                                  tolerance > 0 ? fmt::format("; steady below {:g}{}", tolerance, steady ? ": steady" : "")
                                                : std::string()));
-    for (std::size_t i = 0; i < probes_.size(); ++i)
+    for (std::size_t i = 0; i < probes_.size() && writes_; ++i)
       write_profile_csv(out_ / "profiles" / (probes_[i].name + "_window_mean.csv"), window_test_.mean_lines()[i]);
     return steady;
   }
@@ -415,12 +419,14 @@ class CaseRun {
   // A VTK snapshot and the restart checkpoint of the same state.
   void write_snapshot(const FlowState& s) {
     const auto& particles = solver_.particles();
-    if (snapshots_.count() > 0 && s.step == last_snapshot_step_) return;
+    if (last_snapshot_step_ >= 0 && s.step == last_snapshot_step_) return;
     const auto view = [](const Eigen::VectorXd& f) { return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())); };
     // Positions now (they move in Lagrangian runs); kind -1: a particle taken out (crossed a wall).
     const auto& inactive = solver_.inactive();
     for (std::size_t a = 0; a < inactive.size(); ++a)
       if (inactive[a]) kinds_[a] = -1;
+    last_snapshot_step_ = s.step;
+    if (!writes_) return;
     snapshots_.write(s.time, {particles.x, particles.y, view(s.u), view(s.v), view(s.p), particles.volume, kinds_});
     const auto values = [](const Eigen::VectorXd& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
     Checkpoint checkpoint;
@@ -440,7 +446,6 @@ class CaseRun {
       for (const bool out : placement->inactive) checkpoint.inactive.push_back(out ? 1.0 : 0.0);
     }
     write_checkpoint(out_ / "checkpoint.bin", checkpoint);
-    last_snapshot_step_ = s.step;
   }
 
   // Forces on every wall group and the mass balance: to forces.csv,
@@ -459,7 +464,7 @@ class CaseRun {
     record_.forces = diagnosed ? diagnostics_->forces(s) : std::vector<SurfaceForce>{};
     std::string text;
     for (const auto& f : record_.forces) {
-      forces_log_.row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
+      if (forces_log_) forces_log_->row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
                                   s.step, f.group, f.pressure_x, f.pressure_y, f.viscous_x, f.viscous_y, f.x(), f.y(),
                                   f.x() / dynamic, f.y() / dynamic));
       if (!is_body(f.group)) continue;
@@ -556,6 +561,7 @@ class CaseRun {
 
   // The pressure on each body's surface against the angle from its front point.
   void write_surface_pressure(const FlowState& s) const {
+    if (!writes_) return;
     const double u = solver_.reference_velocity();
     for (const auto& body : domain_.bodies) {
       const SurfacePressure sp = diagnostics_->surface_pressure(s, body);
@@ -604,10 +610,12 @@ class CaseRun {
 
   // The profiles of s: the current state, or the last good one after a blow-up.
   void write_profiles(const FlowState& s, const std::string& suffix) {
+    if (!writes_) return;
     for (auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(solver_, s));
   }
 
   void write_summary(const FlowState& s, double wall_seconds) const {
+    if (!writes_) return;
     const auto& particles = solver_.particles();
     const auto& times = solver_.phase_times();
     const double steps = steps_taken();
@@ -688,7 +696,8 @@ class CaseRun {
           {"gradient_correction", to_string(config_.kernel.gradient_correction)},
           {"laplacian_correction", to_string(config_.kernel.laplacian_correction)}}},
         {"reference", {{"velocity", solver_.reference_velocity()}, {"length", solver_.reference_length()}}},
-        {"peak_memory_mib", peak_memory_mib()},
+        {"peak_memory_mib", peak_memory_mib()},  // of rank 0 (each rank holds the whole run: app/parallel_run.hpp)
+        {"mpi_ranks", process_count()},
     };
     const double u = solver_.reference_velocity(), l = solver_.reference_length();
     const double dynamic = 0.5 * config_.fluid.rho * u * u * l;
@@ -725,6 +734,7 @@ class CaseRun {
 
   const CaseConfig& config_;
   fs::path out_;
+  bool writes_;    // this rank writes the outputs (rank 0; app/parallel_run.hpp)
   Domain domain_;  // before the solver: a Lagrangian solver's loss test uses it
   std::unique_ptr<FlowSolver> solver_ptr_;
   FlowSolver& solver_;
@@ -734,7 +744,7 @@ class CaseRun {
   SnapshotSeries snapshots_;
   std::vector<int> kinds_;
   std::unique_ptr<SurfaceDiagnostics> diagnostics_;
-  CsvLog forces_log_;
+  std::unique_ptr<CsvLog> forces_log_;
   std::unique_ptr<CsvLog> mass_log_;
   std::vector<LineProbe> probes_;
   std::size_t next_profile_time_ = 0;

@@ -90,6 +90,8 @@ PetscVector::PetscVector(const PetscMatrix& layout) {
 }
 
 PetscVector::~PetscVector() {
+  if (to_all_ != nullptr) VecScatterDestroy(&to_all_);
+  if (whole_ != nullptr) VecDestroy(&whole_);
   if (vec_ != nullptr) VecDestroy(&vec_);
 }
 
@@ -104,15 +106,24 @@ void PetscVector::assign(const Eigen::VectorXd& x) {
   petsc_check(VecRestoreArray(vec_, &a), "VecRestoreArray");
 }
 
-void PetscVector::copy_to(Eigen::VectorXd& x) const {
+void PetscVector::copy_to(Eigen::VectorXd& x) {
   PetscInt first = 0, end = 0, size = 0;
   petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");
   petsc_check(VecGetSize(vec_, &size), "VecGetSize");
   if (x.size() != size) x.resize(size);
+  Vec source = vec_;
+  if (end - first < size) {  // several ranks: gather the whole vector here
+    if (to_all_ == nullptr) petsc_check(VecScatterCreateToAll(vec_, &to_all_, &whole_), "VecScatterCreateToAll");
+    petsc_check(VecScatterBegin(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    petsc_check(VecScatterEnd(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    source = whole_;
+    first = 0;
+    end = size;
+  }
   const PetscScalar* a = nullptr;
-  petsc_check(VecGetArrayRead(vec_, &a), "VecGetArrayRead");
+  petsc_check(VecGetArrayRead(source, &a), "VecGetArrayRead");
   for (PetscInt i = first; i < end; ++i) x[i] = a[i - first];
-  petsc_check(VecRestoreArrayRead(vec_, &a), "VecRestoreArrayRead");
+  petsc_check(VecRestoreArrayRead(source, &a), "VecRestoreArrayRead");
 }
 
 }  // namespace eisph

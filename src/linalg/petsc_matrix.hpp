@@ -9,7 +9,10 @@
 // the same code makes the distributed one; on one rank it owns every row.
 //
 // PetscVector: a vector with the matrix's row layout (MatCreateVecs), filled
-// from and copied back to an Eigen vector over the rank's rows.
+// from an Eigen vector over the rank's rows and copied back whole: on several
+// ranks copy_to gathers every rank's rows into every rank's Eigen vector
+// (VecScatterCreateToAll, made at the first copy and kept), so that the
+// callers, which hold whole fields, see the same solution on every rank.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,11 +51,13 @@ class PetscVector {
   PetscVector& operator=(const PetscVector&) = delete;
 
   void assign(const Eigen::VectorXd& x);   // the rank's rows of x
-  void copy_to(Eigen::VectorXd& x) const;  // into the rank's rows of x (x has the global size)
+  void copy_to(Eigen::VectorXd& x);        // every row, on every rank (x resized to the global size)
   Vec get() const { return vec_; }
 
  private:
   Vec vec_ = nullptr;
+  VecScatter to_all_ = nullptr;  // several ranks: the gather into whole_
+  Vec whole_ = nullptr;          // a sequential copy of the whole vector on this rank
 };
 
 }  // namespace eisph

@@ -48,11 +48,37 @@ void petsc_require() {
     throw std::runtime_error("PETSc: PetscInitialize failed");
   started_here = true;
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+}
+
+namespace {
+bool petsc_running() {
+  PetscBool initialized = PETSC_FALSE, finalized = PETSC_FALSE;
+  PetscInitialized(&initialized);
+  PetscFinalized(&finalized);
+  return initialized && !finalized;
+}
+}  // namespace
+
+int process_rank() {
+  if (!petsc_running()) return 0;
+  PetscMPIInt rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  return rank;
+}
+
+int process_count() {
+  if (!petsc_running()) return 1;
   PetscMPIInt size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  if (size > 1)
-    throw std::runtime_error("PETSc: " + std::to_string(size) +
-                             " MPI ranks: eisph runs on one rank so far (mpirun -np > 1 is not supported yet)");
+  return size;
+}
+
+bool on_any_process(bool flag) {
+  if (process_count() == 1) return flag;
+  int local = flag ? 1 : 0, any = 0;
+  if (MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD) != MPI_SUCCESS)
+    throw std::runtime_error("MPI_Allreduce failed");
+  return any != 0;
 }
 
 }  // namespace eisph

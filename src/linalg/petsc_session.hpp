@@ -11,8 +11,11 @@
 // with PETSc's message. Options come from the environment (PETSC_OPTIONS) and
 // from each solver's options (linalg/solver_options.hpp), not from argv.
 //
-// Only one MPI rank is supported so far: petsc_require() throws when the
-// process is one of several (mpirun -np N, N > 1).
+// Several MPI ranks (mpirun -np N): the app starts PETSc at once (every rank
+// must take part in MPI_Init), and the linear solves through PETSc are
+// distributed over PETSC_COMM_WORLD; each rank holds the whole particle set
+// and every field (linalg/petsc_matrix.hpp: each rank fills its own rows, and
+// a solution comes back whole to every rank).
 #pragma once
 
 namespace eisph {
@@ -26,8 +29,17 @@ class PetscSession {
 };
 
 // Initialises PETSc if it is not yet (throws std::logic_error without a live
-// PetscSession, std::runtime_error if PETSc fails to start or runs on more
-// than one rank).
+// PetscSession, std::runtime_error if PETSc fails to start).
 void petsc_require();
+
+// The process's rank and the rank count of PETSC_COMM_WORLD (0 and 1 while
+// PETSc is not started: a run that uses no PETSc is one process).
+int process_rank();
+int process_count();
+
+// True on every rank if `flag` is true on any (a collective reduction on
+// several ranks; `flag` itself on one): for decisions every rank must take
+// together, such as stopping on a signal that reached the ranks at different steps.
+bool on_any_process(bool flag);
 
 }  // namespace eisph

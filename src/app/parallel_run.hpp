@@ -1,0 +1,38 @@
+// A run on several MPI ranks (mpirun -np N build/eisph run CASE.toml).
+//
+// This is the replicated-data stage of eisph's distribution: every rank
+// makes the whole particle set, builds every operator and holds every field,
+// and steps them in the same order. What the ranks share out is the linear
+// algebra: the pressure Poisson solve and the implicit momentum solve go
+// through PETSc on PETSC_COMM_WORLD, each rank owning a block of rows
+// (linalg/petsc_matrix.hpp), and each solution comes back whole to every rank.
+// So the ranks stay in step bit for bit, every decision the run loop takes
+// (steady, blown up, landed on an output time) is the same on all of them,
+// and rank 0 alone writes the outputs (fields, checkpoint, profiles, forces,
+// summary) and the log. A checkpoint holds the whole state, so it restarts on
+// any rank count. What this stage does not distribute: the particles, the
+// operators, the right-hand sides and the projection, and the memory (each
+// rank holds it all).
+//
+// The case's linear solvers are mapped onto their distributed counterparts:
+//   solver.pressure_solver   direct -> mumps (PETSc's LU through MUMPS),
+//                            bicgstab, cg -> amg (GMRES + BoomerAMG);
+//                            amg, gamg, mumps as they are
+//   solver.momentum_solver   bicgstab -> petsc (the same BiCGSTAB + Jacobi, in KSP)
+// The Lagrangian methods (solver.method = "lisph", "wcsph") stay serial: their
+// particles move, and they are refused on several ranks.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "case/case_config.hpp"
+
+namespace eisph {
+
+// Maps `config`'s serial linear solvers onto distributed ones for a run on
+// `ranks` > 1 ranks; returns the lines that tell the log what was changed
+// (none on one rank). Throws CaseError for a Lagrangian method on several ranks.
+std::vector<std::string> distribute_linear_solvers(CaseConfig& config, int ranks);
+
+}  // namespace eisph

@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""`mpirun -np N build/eisph run` against the one-rank run (issue 12; CTest's MpiRun.*).
+
+  mpi_runs_match.py EISPH MPIEXEC SCRATCH
+
+On the Re = 100, 60 x 60 cavity (cases/cavity/re100_n60.toml), transient
+(BDF2) to t = 0.4 s, 29 steps:
+  1. one rank (the case's serial solvers: Eigen's sparse LU and BiCGSTAB) against
+     2 ranks (mapped to MUMPS and PETSc's BiCGSTAB + Jacobi, app/parallel_run.hpp)
+     and 3 ranks with solver.pressure_solver = amg (GMRES + BoomerAMG to 1e-10);
+  2. a checkpoint written on 2 ranks at t = 0.2 s restarted to t = 0.4 s on
+     3 ranks and on one: the same state;
+  3. rank 0 alone writes (one snapshot per output time in the .pvd);
+  4. a Lagrangian method on 2 ranks is refused with exit status 2.
+Compared: the centreline profiles (u, v, p at 101 points each, written to 10
+significant digits) and the summary's step count and the lid's force (group "upper").
+
+Bounds. MUMPS and Eigen's LU solve the same pinned system exactly (round-off,
+~1e-13 of the pressure), and the two BiCGSTABs are the same algorithm to the
+same tolerance on the same matrix, so their answers differ by round-off in the
+order of the reductions amplified by the solve (measured: equal to the CSV's
+10 digits over the 29 steps): bound 1e-9 U. The amg run's pressure solves stop
+at |A q - b| <= 1e-10 |b|, an error in q of at most cond(A) 1e-10 ~ 1e-6 of
+|q| (cond(A) ~ 1e4 at N = 60), which the velocity sees through dt/rho G q
+(measured 1e-11 U here, 7e-10 U over 30 steps of the steady mode): bound 1e-6 U. Prints every difference.
+"""
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+EISPH, MPIEXEC, SCRATCH = Path(sys.argv[1]), sys.argv[2], Path(sys.argv[3])
+CASE = Path(__file__).resolve().parent.parent / "cases" / "cavity" / "re100_n60.toml"
+TRANSIENT = ["time.mode=transient", "time.end=0.4", "output.snapshot_interval=0.2"]
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+failures = []
+
+
+def run(ranks, out, sets, restart=None, expect=0):
+    cmd = [str(EISPH), "run", str(CASE), "--out", str(SCRATCH / out)]
+    if ranks > 1:
+        cmd = [MPIEXEC, "-np", str(ranks)] + cmd
+    for kv in sets:
+        cmd += ["--set", kv]
+    if restart:
+        cmd += ["--restart", str(SCRATCH / restart / "checkpoint.bin")]
+    done = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=600)
+    if done.returncode != expect:
+        failures.append(f"{' '.join(cmd)}: exit {done.returncode}, expected {expect}\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
+    return done
+
+
+def profiles(out):
+    lines = {}
+    for name in ("vertical_centerline", "horizontal_centerline"):
+        with open(SCRATCH / out / "profiles" / f"{name}.csv") as f:
+            lines[name] = list(csv.DictReader(f))
+    return lines
+
+
+def compare(label, a, b, bound):
+    pa, pb = profiles(a), profiles(b)
+    worst = 0.0
+    for name in pa:
+        if len(pa[name]) != len(pb[name]):
+            failures.append(f"{label}: {name} has {len(pa[name])} and {len(pb[name])} points")
+            continue
+        for q in ("u", "v", "p"):
+            d = max(abs(float(x[q]) - float(y[q])) for x, y in zip(pa[name], pb[name]))
+            worst = max(worst, d)
+            print(f"{label}: {name} max |d{q}| = {d:.3e} (bound {bound:g})")
+    if worst > bound:
+        failures.append(f"{label}: profiles differ by {worst:.3e} > {bound:g}")
+    sa = json.loads((SCRATCH / a / "summary.json").read_text())
+    sb = json.loads((SCRATCH / b / "summary.json").read_text())
+    if sa["steps"] != sb["steps"] or abs(sa["simulated_time"] - sb["simulated_time"]) > 1e-12:
+        failures.append(f"{label}: steps {sa['steps']} / {sb['steps']}, t {sa['simulated_time']} / {sb['simulated_time']}")
+    fa, fb = sa["forces"]["upper"]["Fx"], sb["forces"]["upper"]["Fx"]
+    print(f"{label}: lid (upper wall) Fx {fa:.10g} / {fb:.10g}; ranks {sa['mpi_ranks']} / {sb['mpi_ranks']}")
+    # The viscous force is du/dn over a wall: a difference in u over dx = 1/60, so 100 times the bound.
+    if abs(fa - fb) > 100 * bound * max(1.0, abs(fa)):
+        failures.append(f"{label}: lid (upper wall) Fx {fa} / {fb}")
+
+
+shutil.rmtree(SCRATCH, ignore_errors=True)
+SCRATCH.mkdir(parents=True)
+run(1, "serial", TRANSIENT)
+run(2, "ranks2", TRANSIENT)
+run(3, "ranks3_amg", TRANSIENT + ["solver.pressure_solver=amg"])
+run(2, "ranks2_half", TRANSIENT[:1] + ["time.end=0.2", "output.snapshot_interval=0.2"])
+run(3, "ranks3_restart", TRANSIENT, restart="ranks2_half")
+run(1, "serial_restart", TRANSIENT, restart="ranks2_half")
+refused = run(2, "lisph", ["solver.method=lisph"], expect=2)
+if not failures:
+    compare("1 rank / 2 ranks (mumps, petsc momentum)", "serial", "ranks2", 1e-9)
+    compare("1 rank / 3 ranks (amg)", "serial", "ranks3_amg", 1e-6)
+    compare("restart of a 2-rank checkpoint on 1 / 3 ranks", "serial_restart", "ranks3_restart", 1e-9)
+    pvd = (SCRATCH / "ranks2" / "fields" / "cavity_re100_n60.pvd").read_text()
+    vtus = sorted(p.name for p in (SCRATCH / "ranks2" / "fields").glob("*.vtu"))
+    print(f"2 ranks wrote {len(vtus)} snapshots: {vtus}; the .pvd lists {pvd.count('<DataSet')}")
+    if pvd.count("<DataSet") != 3 or len(vtus) != 3:  # t = 0, 0.2, 0.4
+        failures.append(f"2 ranks: {len(vtus)} .vtu files, {pvd.count('<DataSet')} in the .pvd; expected 3")
+    if "runs on one MPI rank" not in refused.stderr:
+        failures.append(f"lisph on 2 ranks: message not found in: {refused.stderr[-500:]}")
+for f in failures:
+    print("FAIL:", f)
+shutil.rmtree(SCRATCH, ignore_errors=True)
+sys.exit(1 if failures else 0)
