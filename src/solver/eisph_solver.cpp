@@ -324,6 +324,7 @@ void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result
     residual = steady_equation_residual();
   }
   accepted_residual_ = residual;
+  result.max_speed = max_speed(state_.u, state_.v, momentum_mask_);  // of the state kept
   // The pressure change of the step, as a rate: zero at the fixed point.
   const double pressure_rate = pressure_change_ / dt_p_ * l_ref_ / (rho_ * u_ref_ * u_ref_ * u_ref_);
   result.steady_residual = std::max(residual, pressure_rate);
@@ -381,13 +382,12 @@ StepResult EisphSolver::take_step(double max_dt) {
   Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * (gradient_.x * q_all_);
   Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * (gradient_.y * q_all_);
   boundary_.apply_velocity(u_new, v_new);
-  const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * momentum_mask_.array();
-  result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
   if (momentum_ && !steady_mode && config_.time.scheme == TimeScheme::bdf2) {
     u_prev_ = u;
     v_prev_ = v;
   }
   dt_prev_ = dt_;
+  measure_step(u, v, u_new, v_new, momentum_mask_, dt_, l_ref_, u_ref_, result);
   state_.u = std::move(u_new);
   state_.v = std::move(v_new);
   if (stabilised) {
@@ -401,8 +401,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   state_.time += dt_;
   ++state_.step;
   refresh_wall_pressure();
-  if (steady_mode) accelerate(x_before, result);
-  result.max_speed = ((state_.u.array().square() + state_.v.array().square()).sqrt() * momentum_mask_.array()).maxCoeff();
+  if (steady_mode) accelerate(x_before, result);  // the accelerated state's residual and speed
   result.dt = dt_;
   times_.projection += seconds_since(start);
   return result;

@@ -47,6 +47,17 @@ struct StepResult {
   bool momentum_solved = false;  // semi-implicit momentum: `momentum` holds its solves
 };
 
+// A step's change and speed, as StepResult holds them: over the particles
+// where mask is 1 (those the momentum equation moves), max |u^{n+1} - u^n|
+// L_ref / (dt U_ref^2) into steady_residual and max |u^{n+1}| into max_speed.
+// Every method's step ends with it (eisph's steady mode then replaces
+// steady_residual with the steady equations' residual).
+void measure_step(const Eigen::VectorXd& u_old, const Eigen::VectorXd& v_old, const Eigen::VectorXd& u_new,
+                  const Eigen::VectorXd& v_new, const Eigen::VectorXd& mask, double dt, double l_ref, double u_ref,
+                  StepResult& result);
+// max |u| over the particles where mask is 1.
+double max_speed(const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& mask);
+
 // Wall-clock seconds spent in each fractional step, summed over the run.
 // The Lagrangian methods add the per-step rebuild: neighbour pairs, operators
 // and boundary maps (neighbours_operators) and the pressure matrix with its

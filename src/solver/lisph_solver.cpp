@@ -164,9 +164,7 @@ StepResult LisphSolver::take_step(double max_dt) {
   const Eigen::VectorXd divergence = (op.divergence.x * u_new + op.divergence.y * v_new).cwiseProduct(fluid);
   max_divergence_ = divergence.cwiseAbs().maxCoeff() * l_ref_ / u_ref_;
   rms_divergence_ = std::sqrt(divergence.squaredNorm() / std::max(1.0, fluid.sum())) * l_ref_ / u_ref_;
-  const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * fluid.array();
-  result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
-  result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * fluid.array()).maxCoeff();
+  measure_step(u, v, u_new, v_new, fluid, dt_, l_ref_, u_ref_, result);
 
   // 5. Positions updated: x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2 (fluid).
   for (std::size_t a = 0; a < ps.size(); ++a) {

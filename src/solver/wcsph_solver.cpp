@@ -194,9 +194,7 @@ StepResult WcsphSolver::take_step_classic() {
     p[e] = p[l];
     rho[e] = rho[l];
   }
-  const Eigen::ArrayXd change = ((u_new - u).array().square() + (v_new - v).array().square()).sqrt() * fluid.array();
-  result.steady_residual = change.maxCoeff() * l_ref_ / (dt_ * u_ref_ * u_ref_);
-  result.max_speed = ((u_new.array().square() + v_new.array().square()).sqrt() * fluid.array()).maxCoeff();
+  measure_step(u, v, u_new, v_new, fluid, dt_, l_ref_, u_ref_, result);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);
   scatter(p, active, state_.p);
@@ -387,17 +385,15 @@ StepResult WcsphSolver::take_step_tvf() {
   loss_.pushed_off_wall += wall_guard_.apply(particles_, inactive_, state_.u, state_.v);
   take_out_lost_particles(particles_, in_domain_, inactive_, state_, loss_);
   evaluate_tvf(dt_);
-  double change = 0, speed = 0;
+  Eigen::VectorXd moved = Eigen::VectorXd::Zero(state_.u.size());  // 1 on the active fluid particles
   for (std::size_t a = 0; a < particles_.size(); ++a) {
     if (!fluid_active(a)) continue;
     const auto e = static_cast<Eigen::Index>(a);
     state_.u[e] += half * ax_[e];
     state_.v[e] += half * ay_[e];
-    change = std::max(change, std::hypot(state_.u[e] - u_old[e], state_.v[e] - v_old[e]));
-    speed = std::max(speed, std::hypot(state_.u[e], state_.v[e]));
+    moved[e] = 1.0;
   }
-  result.steady_residual = change * l_ref_ / (dt_ * u_ref_ * u_ref_);
-  result.max_speed = speed;
+  measure_step(u_old, v_old, state_.u, state_.v, moved, dt_, l_ref_, u_ref_, result);
   state_.time += dt_;
   ++state_.step;
   return result;
