@@ -11,7 +11,10 @@ On the Re = 100, 60 x 60 cavity (cases/cavity/re100_n60.toml), transient
   2. a checkpoint written on 2 ranks at t = 0.2 s restarted to t = 0.4 s on
      3 ranks and on one: the same state;
   3. rank 0 alone writes (one snapshot per output time in the .pvd);
-  4. a Lagrangian method on 2 ranks is refused with exit status 2.
+  4. a Lagrangian method on 2 ranks is refused with exit status 2;
+  5. an output directory rank 0 cannot write ends both ranks with status 1
+     and the error (rank 0 alone writes, so without app/run_case.cpp's
+     on_writing_rank the other rank would wait in its next solve for ever).
 Compared: the centreline profiles (u, v, p at 101 points each, written to 10
 significant digits) and the summary's step count and the lid's force (group "upper").
 
@@ -41,14 +44,18 @@ failures = []
 
 
 def run(ranks, out, sets, restart=None, expect=0):
-    cmd = [str(EISPH), "run", str(CASE), "--out", str(SCRATCH / out)]
+    cmd = [str(EISPH), "run", str(CASE), "--out", str(SCRATCH / out) if not out.startswith("/") else out]
     if ranks > 1:
         cmd = [MPIEXEC, "-np", str(ranks)] + cmd
     for kv in sets:
         cmd += ["--set", kv]
     if restart:
         cmd += ["--restart", str(SCRATCH / restart / "checkpoint.bin")]
-    done = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=600)
+    try:
+        done = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=300)
+    except subprocess.TimeoutExpired:
+        failures.append(f"{' '.join(cmd)}: still running after 300 s (a rank waiting for another?)")
+        return subprocess.CompletedProcess(cmd, -1, "", "")
     if done.returncode != expect:
         failures.append(f"{' '.join(cmd)}: exit {done.returncode}, expected {expect}\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
     return done
@@ -95,6 +102,9 @@ run(2, "ranks2_half", TRANSIENT[:1] + ["time.end=0.2", "output.snapshot_interval
 run(3, "ranks3_restart", TRANSIENT, restart="ranks2_half")
 run(1, "serial_restart", TRANSIENT, restart="ranks2_half")
 refused = run(2, "lisph", ["solver.method=lisph"], expect=2)
+unwritable = run(2, "/dev/null/eisph_out", ["time.max_steps=5"], expect=1)
+if "cannot create directories" not in unwritable.stderr:
+    failures.append(f"unwritable output on 2 ranks: no error message in: {unwritable.stderr[-500:]}")
 if not failures:
     compare("1 rank / 2 ranks (mumps, petsc momentum)", "serial", "ranks2", 1e-9)
     compare("1 rank / 3 ranks (amg)", "serial", "ranks3_amg", 1e-6)

@@ -85,6 +85,11 @@ int main(int argc, char** argv) {
   } catch (const eisph::RestartError& e) {
     return fail("", e.what(), 2);
   } catch (const std::exception& e) {
-    return fail("error: ", e.what(), 1);
+    if (eisph::process_count() == 1) return fail("error: ", e.what(), 1);
+    // On several ranks an error during the run may be this rank's alone
+    // (rank 0 writes the outputs): every rank that meets it says so, and the
+    // first ends them all, rather than leave the others in a collective solve.
+    std::fprintf(stderr, "eisph (rank %d of %d): error: %s\n", eisph::process_rank(), eisph::process_count(), e.what());
+    eisph::abort_all_processes(1);
   }
 }

@@ -105,6 +105,26 @@ struct LineProbe {
   }
 };
 
+// Runs `write`, an output of the run, on the rank that writes them (`writes`:
+// rank 0; app/parallel_run.hpp) and returns its result (a default one on the
+// other ranks). On several ranks a failure there is that rank's alone: the
+// others would wait for it in their next collective solve, and it for them
+// in the collective destructors of the PETSc solvers the exception would
+// unwind. So there the error ends every rank (abort_all_processes); on one
+// rank it propagates as any other.
+template <class Write>
+auto on_writing_rank(bool writes, Write&& write) -> decltype(write()) {
+  using Result = decltype(write());
+  if (!writes) return Result();
+  if (process_count() == 1) return write();
+  try {
+    return write();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "eisph: error: %s\n", e.what());
+    abort_all_processes(1);
+  }
+}
+
 // The case's particles, made once here for the solver, where the fluid is
 // and which groups are bodies: from [geometry] (or [cavity]), or from the
 // mesh of a [mesh] case.
@@ -215,14 +235,14 @@ class CaseRun {
         snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
         kinds_(solver_.particles().size()),
         diagnostics_(std::make_unique<SurfaceDiagnostics>(solver_.particles(), solver_.kernel(), config.fluid.rho, config.fluid.nu)),
-        forces_log_(writes_ ? std::make_unique<CsvLog>(out_ / "forces.csv",
-                                                       "time,step,group,Fx_pressure,Fy_pressure,Fx_viscous,Fy_viscous,Fx,Fy,Cd,Cl",
-                                                       restart_step_ >= 0)
-                            : nullptr),
-        mass_log_(writes_ && diagnostics_->has_open_boundaries()
-                      ? std::make_unique<CsvLog>(out_ / "mass_balance.csv", "time,step,inflow,outflow,imbalance",
-                                                 restart_step_ >= 0)
-                      : nullptr),
+        forces_log_(on_writing_rank(writes_, [&] {
+          return std::make_unique<CsvLog>(out_ / "forces.csv",
+                                          "time,step,group,Fx_pressure,Fy_pressure,Fx_viscous,Fy_viscous,Fx,Fy,Cd,Cl",
+                                          restart_step_ >= 0);
+        })),
+        mass_log_(on_writing_rank(writes_ && diagnostics_->has_open_boundaries(), [&] {
+          return std::make_unique<CsvLog>(out_ / "mass_balance.csv", "time,step,inflow,outflow,imbalance", restart_step_ >= 0);
+        })),
         window_test_(config.time.steady_window, config.time.window_tolerance) {
     const auto& particles = solver_.particles();
     std::transform(particles.kind.begin(), particles.kind.end(), kinds_.begin(),
@@ -344,11 +364,13 @@ class CaseRun {
     const FlowState& final_state = status == run_diverged ? last_good : solver_.state();
     if (status != run_diverged) write_snapshot(final_state);
     monitor(final_state, report);
-    write_profiles(final_state, "");
-    write_surface_pressure(final_state);
+    on_writing_rank(writes_, [&] {
+      write_profiles(final_state, "");
+      write_surface_pressure(final_state);
+    });
     const double wall = progress.elapsed_seconds();
     analyse_shedding(progress);
-    write_summary(final_state, wall);
+    on_writing_rank(writes_, [&] { write_summary(final_state, wall); });
     if (const std::string closing = solver_.record(steps_taken()).closing_line; !closing.empty()) progress.message(closing);
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
                                  record_.status, final_state.step, final_state.time, wall,
@@ -391,8 +413,10 @@ class CaseRun {
                                  w->start, w->end, w->change, w->spread,
                                  tolerance > 0 ? fmt::format("; steady below {:g}{}", tolerance, steady ? ": steady" : "")
                                                : std::string()));
-    for (std::size_t i = 0; i < probes_.size() && writes_; ++i)
-      write_profile_csv(out_ / "profiles" / (probes_[i].name + "_window_mean.csv"), window_test_.mean_lines()[i]);
+    on_writing_rank(writes_, [&] {
+      for (std::size_t i = 0; i < probes_.size(); ++i)
+        write_profile_csv(out_ / "profiles" / (probes_[i].name + "_window_mean.csv"), window_test_.mean_lines()[i]);
+    });
     return steady;
   }
 
@@ -418,15 +442,18 @@ class CaseRun {
 
   // A VTK snapshot and the restart checkpoint of the same state.
   void write_snapshot(const FlowState& s) {
-    const auto& particles = solver_.particles();
     if (last_snapshot_step_ >= 0 && s.step == last_snapshot_step_) return;
-    const auto view = [](const Eigen::VectorXd& f) { return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())); };
     // Positions now (they move in Lagrangian runs); kind -1: a particle taken out (crossed a wall).
     const auto& inactive = solver_.inactive();
     for (std::size_t a = 0; a < inactive.size(); ++a)
       if (inactive[a]) kinds_[a] = -1;
     last_snapshot_step_ = s.step;
-    if (!writes_) return;
+    on_writing_rank(writes_, [&] { write_snapshot_files(s); });
+  }
+
+  void write_snapshot_files(const FlowState& s) {
+    const auto& particles = solver_.particles();
+    const auto view = [](const Eigen::VectorXd& f) { return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())); };
     snapshots_.write(s.time, {particles.x, particles.y, view(s.u), view(s.v), view(s.p), particles.volume, kinds_});
     const auto values = [](const Eigen::VectorXd& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
     Checkpoint checkpoint;
@@ -464,9 +491,11 @@ class CaseRun {
     record_.forces = diagnosed ? diagnostics_->forces(s) : std::vector<SurfaceForce>{};
     std::string text;
     for (const auto& f : record_.forces) {
-      if (forces_log_) forces_log_->row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
-                                  s.step, f.group, f.pressure_x, f.pressure_y, f.viscous_x, f.viscous_y, f.x(), f.y(),
-                                  f.x() / dynamic, f.y() / dynamic));
+      on_writing_rank(writes_, [&] {
+        forces_log_->row(fmt::format("{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.time,
+                                     s.step, f.group, f.pressure_x, f.pressure_y, f.viscous_x, f.viscous_y, f.x(), f.y(),
+                                     f.x() / dynamic, f.y() / dynamic));
+      });
       if (!is_body(f.group)) continue;
       text += fmt::format("{}: Cd = {:.5g}, Cl = {:.4g}   ", f.group, f.x() / dynamic, f.y() / dynamic);
       ForceHistory& h = histories_[f.group];
@@ -478,10 +507,12 @@ class CaseRun {
       }
     }
     text += solver_.record(steps_taken()).log_text;
-    if (mass_log_) {
+    if (diagnostics_->has_open_boundaries()) {
       record_.mass = diagnostics_->mass_balance(s);
-      mass_log_->row(fmt::format("{:.10g},{},{:.10g},{:.10g},{:.6e}", s.time, s.step, record_.mass.inflow,
-                                 record_.mass.outflow, record_.mass.imbalance()));
+      on_writing_rank(writes_, [&] {
+        mass_log_->row(fmt::format("{:.10g},{},{:.10g},{:.10g},{:.6e}", s.time, s.step, record_.mass.inflow,
+                                   record_.mass.outflow, record_.mass.imbalance()));
+      });
       if (s.time >= 0.5 * config_.time.end || record_.steady)
         record_.mass_imbalance_max_late = std::max(record_.mass_imbalance_max_late, std::abs(record_.mass.imbalance()));
       text += fmt::format("mass: in {:.6e}, out {:.6e} m^2/s ({:+.2e})", record_.mass.inflow, record_.mass.outflow,
@@ -554,14 +585,13 @@ class CaseRun {
   void write_timed_profiles(const FlowState& s) {
     const auto& times = config_.output.profile_times;
     while (next_profile_time_ < times.size() && s.time >= times[next_profile_time_] - 1e-9 * config_.time.end) {
-      write_profiles(s, fmt::format("_t{:g}", times[next_profile_time_]));
+      on_writing_rank(writes_, [&] { write_profiles(s, fmt::format("_t{:g}", times[next_profile_time_])); });
       ++next_profile_time_;
     }
   }
 
   // The pressure on each body's surface against the angle from its front point.
   void write_surface_pressure(const FlowState& s) const {
-    if (!writes_) return;
     const double u = solver_.reference_velocity();
     for (const auto& body : domain_.bodies) {
       const SurfacePressure sp = diagnostics_->surface_pressure(s, body);
@@ -610,12 +640,10 @@ class CaseRun {
 
   // The profiles of s: the current state, or the last good one after a blow-up.
   void write_profiles(const FlowState& s, const std::string& suffix) {
-    if (!writes_) return;
     for (auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(solver_, s));
   }
 
   void write_summary(const FlowState& s, double wall_seconds) const {
-    if (!writes_) return;
     const auto& particles = solver_.particles();
     const auto& times = solver_.phase_times();
     const double steps = steps_taken();
@@ -724,7 +752,7 @@ class CaseRun {
     summary.merge_patch(solver_.record(steps).summary);  // the method's own fields
     summary["force_coefficients_scale"] = "F / (0.5 rho U_ref^2 L_ref), per unit depth";
     if (!shedding_.empty()) summary["shedding"] = shedding_;
-    if (mass_log_)
+    if (diagnostics_->has_open_boundaries())
       summary["mass_balance"] = {{"inflow", record_.mass.inflow},
                                  {"outflow", record_.mass.outflow},
                                  {"imbalance", record_.mass.imbalance()},

@@ -1,6 +1,7 @@
 #include "linalg/petsc_session.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -71,6 +72,13 @@ int process_count() {
   PetscMPIInt size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   return size;
+}
+
+void abort_all_processes(int status) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (process_count() > 1) MPI_Abort(PETSC_COMM_WORLD, status);
+  std::exit(status);
 }
 
 bool on_any_process(bool flag) {

@@ -42,4 +42,10 @@ int process_count();
 // together, such as stopping on a signal that reached the ranks at different steps.
 bool on_any_process(bool flag);
 
+// Ends every process of the run with `status` (MPI_Abort): for an error met
+// by some ranks only (rank 0's output failing, say), which would otherwise
+// leave the others waiting in their next collective solve. On one process it
+// is std::exit(status).
+[[noreturn]] void abort_all_processes(int status);
+
 }  // namespace eisph
