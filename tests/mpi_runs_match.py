@@ -10,7 +10,8 @@ On the Re = 100, 60 x 60 cavity (cases/cavity/re100_n60.toml), transient
      and 3 ranks with solver.pressure_solver = amg (GMRES + BoomerAMG to 1e-10);
   2. a checkpoint written on 2 ranks at t = 0.2 s restarted to t = 0.4 s on
      3 ranks and on one: the same state;
-  3. rank 0 alone writes (one snapshot per output time in the .pvd);
+  3. the snapshots in pieces: each rank a .vtu of its share of the particles,
+     rank 0 the .pvtu of each snapshot and the .pvd listing them;
   4. a Lagrangian method on 2 ranks is refused with exit status 2;
   5. an output directory rank 0 cannot write ends both ranks with status 1
      and the error (rank 0 alone writes, so without app/run_case.cpp's
@@ -31,6 +32,7 @@ at |A q - b| <= 1e-10 |b|, an error in q of at most cond(A) 1e-10 ~ 1e-6 of
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -109,11 +111,20 @@ if not failures:
     compare("1 rank / 2 ranks (mumps, petsc momentum)", "serial", "ranks2", 1e-9)
     compare("1 rank / 3 ranks (amg)", "serial", "ranks3_amg", 1e-6)
     compare("restart of a 2-rank checkpoint on 1 / 3 ranks", "serial_restart", "ranks3_restart", 1e-9)
-    pvd = (SCRATCH / "ranks2" / "fields" / "cavity_re100_n60.pvd").read_text()
-    vtus = sorted(p.name for p in (SCRATCH / "ranks2" / "fields").glob("*.vtu"))
-    print(f"2 ranks wrote {len(vtus)} snapshots: {vtus}; the .pvd lists {pvd.count('<DataSet')}")
-    if pvd.count("<DataSet") != 3 or len(vtus) != 3:  # t = 0, 0.2, 0.4
-        failures.append(f"2 ranks: {len(vtus)} .vtu files, {pvd.count('<DataSet')} in the .pvd; expected 3")
+    fields = SCRATCH / "ranks2" / "fields"
+    pvd = (fields / "cavity_re100_n60.pvd").read_text()
+    pvtus = sorted(p.name for p in fields.glob("*.pvtu"))
+    vtus = sorted(p.name for p in fields.glob("*.vtu"))
+    print(f"2 ranks wrote {len(pvtus)} snapshots of {len(vtus)} pieces: {pvtus}; the .pvd lists {pvd.count('<DataSet')}")
+    if pvd.count(".pvtu") != 3 or len(pvtus) != 3 or len(vtus) != 6:  # t = 0, 0.2, 0.4, two pieces each
+        failures.append(f"2 ranks: {len(pvtus)} .pvtu, {len(vtus)} .vtu files, {pvd.count('.pvtu')} in the .pvd; "
+                        "expected 3, 6 and 3")
+    serial_points = (SCRATCH / "serial" / "fields" / "cavity_re100_n60_000002.vtu").read_bytes()
+    total = sum(int(re.search(rb'NumberOfPoints="(\d+)"', (fields / f"cavity_re100_n60_000002_{k}.vtu").read_bytes()).group(1))
+                for k in (0, 1))
+    expected = int(re.search(rb'NumberOfPoints="(\d+)"', serial_points).group(1))
+    if total != expected:
+        failures.append(f"2 ranks: the pieces hold {total} particles, the one-rank snapshot {expected}")
     if "runs on one MPI rank" not in refused.stderr:
         failures.append(f"lisph on 2 ranks: message not found in: {refused.stderr[-500:]}")
 for f in failures:

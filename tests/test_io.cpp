@@ -106,6 +106,37 @@ TEST_F(IoTest, SnapshotSeriesWritesVtuAndPvd) {
   EXPECT_EQ(data + block_bytes + tail.size(), vtu.size());
 }
 
+// Two pieces of one snapshot (what two MPI ranks write): each its own .vtu
+// of its particles; piece 0 the .pvtu, listing both in order, and the .pvd,
+// which lists the .pvtu.
+TEST_F(IoTest, SnapshotSeriesWritesPiecesAndPvtu) {
+  const std::vector<double> x0{0.0, 0.1}, x1{0.2}, y0{1.0, 1.1}, y1{-1.2};
+  const std::vector<int> k0{0, 1}, k1{2};
+  SnapshotSeries second(dir_ / "out", "cavity", 1, 2), first(dir_ / "out", "cavity", 0, 2);
+  const fs::path piece1 = second.write(0.5, {x1, y1, x1, y1, x1, y1, k1});
+  EXPECT_EQ(piece1, dir_ / "out" / "cavity_000000_1.vtu");
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "cavity.pvd"));  // piece 0 writes the index files
+  const fs::path piece0 = first.write(0.5, {x0, y0, x0, y0, x0, y0, k0});
+  EXPECT_EQ(piece0, dir_ / "out" / "cavity_000000_0.vtu");
+  EXPECT_NE(read_file(piece0).find("NumberOfPoints=\"2\""), std::string::npos);
+  EXPECT_NE(read_file(piece1).find("NumberOfPoints=\"1\""), std::string::npos);
+  EXPECT_EQ(appended_array<double>(read_file(piece1), "pressure"), x1);
+  const std::string pvtu = read_file(dir_ / "out" / "cavity_000000.pvtu");
+  EXPECT_NE(pvtu.find("type=\"PUnstructuredGrid\""), std::string::npos);
+  const auto p0 = pvtu.find("<Piece Source=\"cavity_000000_0.vtu\"/>");
+  const auto p1 = pvtu.find("<Piece Source=\"cavity_000000_1.vtu\"/>");
+  ASSERT_NE(p0, std::string::npos);
+  ASSERT_NE(p1, std::string::npos);
+  EXPECT_LT(p0, p1);
+  for (const char* name : {"velocity", "pressure", "volume", "kind", "Points"})
+    EXPECT_NE(pvtu.find(std::string("<PDataArray type=\"") + (std::string(name) == "kind" ? "Int32" : "Float64") +
+                        "\" Name=\"" + name + "\""),
+              std::string::npos)
+        << name;
+  EXPECT_NE(read_file(dir_ / "out" / "cavity.pvd").find("file=\"cavity_000000.pvtu\""), std::string::npos);
+  EXPECT_THROW(SnapshotSeries(dir_, "s", 2, 2), std::invalid_argument);
+}
+
 TEST_F(IoTest, SnapshotRejectsUnwritableDirectory) {
   fs::create_directories(dir_);
   write_file_atomically(dir_ / "plain_file", "x");

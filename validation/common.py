@@ -204,6 +204,21 @@ def read_vtu(path):
     return res
 
 
+def read_pvtu(path):
+    """A snapshot written in pieces (several MPI ranks): the .pvtu's pieces read
+    with read_vtu and joined in order (the particles' order), as one dict."""
+    root = ET.parse(path).getroot()
+    pieces = [read_vtu(Path(path).parent / p.get("Source")) for p in root.iter("Piece")]
+    if not pieces:
+        raise ValueError(f"{path}: no Piece")
+    return {name: np.concatenate([p[name] for p in pieces]) for name in pieces[0]}
+
+
+def read_snapshot(path):
+    """read_vtu for a .vtu, read_pvtu for a .pvtu."""
+    return read_pvtu(path) if str(path).endswith(".pvtu") else read_vtu(path)
+
+
 def last_snapshot(run_dir):
     """(time, path) of the last data set listed in the run's fields/*.pvd (the newest .pvd)."""
     pvds = sorted((Path(run_dir) / "fields").glob("*.pvd"), key=lambda p: p.stat().st_mtime)
@@ -219,7 +234,7 @@ def last_snapshot(run_dir):
 def read_last_snapshot(run_dir):
     """The last snapshot of a run as read_vtu's dict, with "time" and "file" added."""
     time, path = last_snapshot(run_dir)
-    snap = read_vtu(path)
+    snap = read_snapshot(path)
     snap["time"], snap["file"] = time, path
     return snap
 

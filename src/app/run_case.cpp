@@ -232,7 +232,8 @@ class CaseRun {
         method_(solver_.describe()),
         layout_hash_(particle_layout_hash(solver_.particles())),
         restart_step_(restart.empty() ? -1 : restore(restart)),
-        snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_)),
+        snapshots_(out_ / "fields", restart_step_ < 0 ? config.name : fmt::format("{}_from{}", config.name, restart_step_),
+                   process_rank(), process_count()),
         kinds_(solver_.particles().size()),
         diagnostics_(std::make_unique<SurfaceDiagnostics>(solver_.particles(), solver_.kernel(), config.fluid.rho, config.fluid.nu)),
         forces_log_(on_writing_rank(writes_, [&] {
@@ -448,13 +449,25 @@ class CaseRun {
     for (std::size_t a = 0; a < inactive.size(); ++a)
       if (inactive[a]) kinds_[a] = -1;
     last_snapshot_step_ = s.step;
-    on_writing_rank(writes_, [&] { write_snapshot_files(s); });
+    // Each rank writes its piece of the snapshot, the particles [n r/R, n (r+1)/R)
+    // (one piece, all of them, on one rank); rank 0 the checkpoint.
+    const auto& particles = solver_.particles();
+    const std::size_t n = particles.size(), ranks = static_cast<std::size_t>(process_count());
+    const std::size_t rank = static_cast<std::size_t>(process_rank());
+    const std::size_t first = n * rank / ranks, count = n * (rank + 1) / ranks - first;
+    const auto piece = [&](const auto& f) { return std::span(f.data(), f.size()).subspan(first, count); };
+    const auto field = [&](const Eigen::VectorXd& f) {
+      return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())).subspan(first, count);
+    };
+    on_writing_rank(true, [&] {
+      snapshots_.write(s.time, {piece(particles.x), piece(particles.y), field(s.u), field(s.v), field(s.p),
+                                piece(particles.volume), piece(kinds_)});
+    });
+    on_writing_rank(writes_, [&] { write_checkpoint_file(s); });
   }
 
-  void write_snapshot_files(const FlowState& s) {
+  void write_checkpoint_file(const FlowState& s) {
     const auto& particles = solver_.particles();
-    const auto view = [](const Eigen::VectorXd& f) { return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())); };
-    snapshots_.write(s.time, {particles.x, particles.y, view(s.u), view(s.v), view(s.p), particles.volume, kinds_});
     const auto values = [](const Eigen::VectorXd& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
     Checkpoint checkpoint;
     checkpoint.case_name = config_.name;

@@ -113,8 +113,10 @@ void write_vtu(const fs::path& path, const SnapshotFields& f) {
 
 }  // namespace
 
-SnapshotSeries::SnapshotSeries(std::filesystem::path dir, std::string basename)
-    : dir_(std::move(dir)), basename_(std::move(basename)) {}
+SnapshotSeries::SnapshotSeries(std::filesystem::path dir, std::string basename, int piece, int pieces)
+    : dir_(std::move(dir)), basename_(std::move(basename)), piece_(piece), pieces_(pieces) {
+  if (pieces < 1 || piece < 0 || piece >= pieces) throw std::invalid_argument("SnapshotSeries: piece out of range");
+}
 
 std::filesystem::path SnapshotSeries::write(double time, const SnapshotFields& fields) {
   const std::size_t n = fields.x.size();
@@ -126,10 +128,29 @@ std::filesystem::path SnapshotSeries::write(double time, const SnapshotFields& f
   fs::create_directories(dir_, ec);
   if (ec) throw write_error(dir_, "create directory");
 
-  const std::string file = fmt::format("{}_{:06}.vtu", basename_, entries_.size());
+  const std::string stem = fmt::format("{}_{:06}", basename_, entries_.size());
+  const std::string file = pieces_ == 1 ? stem + ".vtu" : fmt::format("{}_{}.vtu", stem, piece_);
   const fs::path vtu = dir_ / file;
   write_vtu(vtu, fields);
-  entries_.push_back({time, file});
+  entries_.push_back({time, pieces_ == 1 ? file : stem + ".pvtu"});
+  if (piece_ != 0) return vtu;
+  if (pieces_ > 1) {
+    std::string pvtu = fmt::format(
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"{}\" header_type=\"UInt64\">\n"
+        "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+        "    <PPointData Scalars=\"pressure\" Vectors=\"velocity\">\n"
+        "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+        "      <PDataArray type=\"Float64\" Name=\"pressure\" NumberOfComponents=\"1\"/>\n"
+        "      <PDataArray type=\"Float64\" Name=\"volume\" NumberOfComponents=\"1\"/>\n"
+        "      <PDataArray type=\"Int32\" Name=\"kind\" NumberOfComponents=\"1\"/>\n"
+        "    </PPointData>\n"
+        "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n",
+        std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian");
+    for (int k = 0; k < pieces_; ++k) pvtu += fmt::format("    <Piece Source=\"{}_{}.vtu\"/>\n", stem, k);
+    pvtu += "  </PUnstructuredGrid>\n</VTKFile>\n";
+    write_file_atomically(dir_ / (stem + ".pvtu"), pvtu);
+  }
 
   std::string pvd =
       "<?xml version=\"1.0\"?>\n"
