@@ -14,8 +14,9 @@ prints them in a table with the paper's published values, writes the table to
 The cases:
     re{100,400,1000}_n{60,110}   the uniform lattices, cases/cavity/re*_n*.toml (Tables 1-2)
     re1000_nonuniform_{coarse,fine}   the gmsh distributions of about 5,500 and 13,800
-                                 particles, finer near the walls (Fig. 11)
-    re1000_nonuniform_coarse_corrected   the coarse one with the kernel gradient correction
+                                 particles, finer near the walls (Fig. 11); their case files
+                                 set the corrected gradient and the quadratic Laplacian
+    re1000_nonuniform_coarse_plain   the coarse one with the paper's plain operators
 (The Lagrangian methods on the same case file: validation/methods.py.)
 
 Run with Debian's interpreter:  /usr/bin/python3 validation/cavity.py [--run]
@@ -38,8 +39,8 @@ CASES = {f"re{re}_n{n}": (re, f"N = {n}", f"re{re}_n{n}.toml", ()) for re in REY
 CASES.update({
     "re1000_nonuniform_coarse": (1000, "mesh coarse", "re1000_nonuniform_coarse.toml", ()),
     "re1000_nonuniform_fine": (1000, "mesh fine", "re1000_nonuniform_fine.toml", ()),
-    "re1000_nonuniform_coarse_corrected": (1000, "mesh coarse, corrected grad W", "re1000_nonuniform_coarse.toml",
-                                           ("kernel.gradient_correction=linear",)),
+    "re1000_nonuniform_coarse_plain": (1000, "mesh coarse, plain operators", "re1000_nonuniform_coarse.toml",
+                                       ("kernel.gradient_correction=none", "kernel.laplacian_correction=none")),
 })
 
 # The paper's l2 errors against Ghia, case -> (u, v), and against its fine
@@ -163,7 +164,7 @@ def plot_pressure(out, refs, results, group, suffix):
 # The figures: one set per group of cases compared with each other.
 UNIFORM = [f"re{re}_n{n}" for re in REYNOLDS for n in RESOLUTIONS]
 NONUNIFORM = ["re1000_n60", "re1000_n110", "re1000_nonuniform_coarse", "re1000_nonuniform_fine",
-              "re1000_nonuniform_coarse_corrected"]                                                  # Fig. 11
+              "re1000_nonuniform_coarse_plain"]                                                  # Fig. 11
 GROUPS = {"": UNIFORM, "_nonuniform": NONUNIFORM}  # figure-name suffix -> cases
 
 

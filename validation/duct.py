@@ -33,13 +33,14 @@ import common  # noqa: E402
 
 # case -> (case file under cases/, the case's own --set overrides)
 CASES = {"duct_uniform": ("duct/uniform.toml", ()), "duct_nonuniform": ("duct/nonuniform.toml", ()),
-         "duct_nonuniform_corrected": ("duct/nonuniform.toml", ("kernel.gradient_correction=linear",))}
+         "duct_nonuniform_plain": ("duct/nonuniform.toml", ("kernel.gradient_correction=none",
+                                                            "kernel.laplacian_correction=none"))}
 D = 0.1
 STATIONS = {"x3D": 3, "x4D": 4, "x10D": 10}  # profile line -> x / D
 PAPER_L2_X3D = {"duct_uniform": 0.0622, "duct_nonuniform": 0.0469}  # the paper's l2 of u at x = 3D
 P_FROM = 4 * D  # the centreline pressure is compared for x >= 4D
 STYLE = {"duct_uniform": dict(color="tab:red", ls="-", lw=1.3), "duct_nonuniform": dict(color="tab:green", ls="-.", lw=1.3),
-         "duct_nonuniform_corrected": dict(color="tab:purple", ls=":", lw=1.5)}
+         "duct_nonuniform_plain": dict(color="tab:purple", ls=":", lw=1.5)}
 
 
 def lower_wall(x):
