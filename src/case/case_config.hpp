@@ -26,13 +26,6 @@ enum class ProjectionScheme {
                    // independent of dt (default; see solver/eisph_solver.hpp)
 };
 
-// The length of the stabilised projection's time tau = pressure_stabilisation
-// x min(0.4 h/U, 0.125 h^2/nu) (solver/eisph_solver.hpp, add_stabilised_source).
-enum class StabilisationLength {
-  smallest,  // one tau for every row, from the smallest spacing (default; a lattice has one)
-  local,     // each fluid row its own, from its particle's spacing s_a (h_a = h/dx s_a)
-};
-
 // wcsph's formulation (solver/wcsph_solver.hpp).
 enum class WcsphScheme {
   tvf,      // transport-velocity formulation (Adami, Hu & Adams 2013), Adami et al. 2012 walls (default)
@@ -58,9 +51,6 @@ enum class SolverMethod {
 // The case-file words of the choices above (the reader accepts exactly these).
 constexpr const char* to_string(ProjectionScheme s) {
   return s == ProjectionScheme::stabilised ? "stabilised" : "nonincremental";
-}
-constexpr const char* to_string(StabilisationLength l) {
-  return l == StabilisationLength::local ? "local" : "smallest";
 }
 constexpr const char* to_string(SolverMethod m) {
   return m == SolverMethod::lisph ? "lisph" : m == SolverMethod::wcsph ? "wcsph" : "eisph";
@@ -225,8 +215,6 @@ struct CaseConfig {
     PressureGradient pressure_gradient = PressureGradient::difference;
     // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
     double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...
-    // the h of tau: the smallest spacing's (one tau) or each fluid particle's own
-    StabilisationLength stabilisation_length = StabilisationLength::smallest;
     double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
     // pressure_solver = amg, gamg, mumps: PETSc options (e.g. "-ksp_type bcgs"),
     // read by PETSc with the prefix -pressure_ (linalg/solver_options.hpp)

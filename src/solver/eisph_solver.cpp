@@ -113,19 +113,7 @@ EisphSolver::EisphSolver(const CaseConfig& config, ParticleSet particles)
     if (particles_.kind[static_cast<std::size_t>(unknowns[k])] != ParticleKind::fluid)  // wall or inlet
       wall_rows_[static_cast<Eigen::Index>(k)] = 1.0;
   fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
-  if (config.solver.projection == ProjectionScheme::stabilised) {
-    tau_ = config.solver.pressure_stabilisation * t_ref_;
-    if (config.solver.stabilisation_length == StabilisationLength::local && !particles_.spacing.empty()) {
-      // tau_a from the particle's own spacing on the fluid rows; the wall rows carry no tau.
-      tau_rows_ = Eigen::VectorXd::Constant(fluid_rows_.size(), tau_);
-      for (std::size_t k = 0; k < unknowns.size(); ++k)
-        if (fluid_rows_[static_cast<Eigen::Index>(k)] > 0) {
-          const double h_a = config.kernel.h_over_dx * particles_.spacing[static_cast<std::size_t>(unknowns[k])];
-          tau_rows_[static_cast<Eigen::Index>(k)] =
-              config.solver.pressure_stabilisation * eisph_time_step(1.0, h_a, u_ref_, nu_);
-        }
-    }
-  }
+  if (config.solver.projection == ProjectionScheme::stabilised) tau_ = config.solver.pressure_stabilisation * t_ref_;
   if (config.solver.momentum == MomentumScheme::semi_implicit)
     momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(config.solver));
   if (config.time.mode == TimeMode::steady && config.time.anderson_depth > 0) {
@@ -188,7 +176,6 @@ void EisphSolver::set_pressure_time(double dt_p) {
   dt_p_ = dt_p;
   if (config_.solver.projection != ProjectionScheme::stabilised) return;
   omega_ = std::min(1.0, dt_p / tau_);
-  if (tau_rows_.size() > 0) omega_rows_ = (dt_p / tau_rows_.array()).min(1.0).matrix();
   // The closed cavity's incompatible part is removed along z = 1 on fluid
   // rows and dt_p/t_ref on wall rows: the fluid rows carry 1/dt_p and the
   // wall rows do not, so this keeps the steady state free of dt.
@@ -442,14 +429,8 @@ void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs, double dt_p) {
   const Eigen::VectorXd lp = boundary_.unknown_rows() * (laplacian_ * state_.p);  // L p^n (dummies hold P q)
   boundary_.apply_homogeneous(grad_px_, grad_py_);                                // B G p^n
   const Eigen::VectorXd dgp = boundary_.unknown_rows() * (divergence_.x * grad_px_ + divergence_.y * grad_py_);
-  if (tau_rows_.size() == 0) {
-    rhs -= (tau_ / dt_p) * (lp - dgp);
-    rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));
-    return;
-  }
-  // Local tau_a: the same rows, each fluid row with its own tau_a and omega_a; the wall rows keep omega.
-  rhs -= (tau_rows_.array() / dt_p * (lp - dgp).array()).matrix();
-  rhs = (omega_rows_.array() * rhs.array() * fluid_rows_.array()).matrix() - omega_ * lp.cwiseProduct(wall_rows_);
+  rhs -= (tau_ / dt_p) * (lp - dgp);
+  rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));
 }
 
 }  // namespace eisph

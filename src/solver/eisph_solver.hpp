@@ -138,9 +138,6 @@ class EisphSolver final : public FlowSolver {
   Eigen::VectorXd force_x_, force_y_;
   double force_time_ = std::numeric_limits<double>::quiet_NaN();  // the time force_x_, force_y_ hold
   double tau_ = 0, omega_ = 1;            // stabilised: stabilisation time, relaxation min(1, dt_p/tau)
-  // solver.stabilisation_length = "local": tau_a and min(1, dt_p/tau_a) on the fluid rows
-  // (empty: tau_ and omega_ on every row)
-  Eigen::VectorXd tau_rows_, omega_rows_;
   double t_ref_ = 0;                      // min(0.4 h/U, 0.125 h^2/nu)
   double dt_p_ = -1;                      // the projection's time of the last step
   double pressure_change_ = 0;            // max |p^{n+1} - p^n| of the last step (steady mode's stop)
