@@ -1,6 +1,6 @@
 // eisph_pressure_operators CASE OUT [section.key=value ...]
 //
-// A diagnostic (validation/pressure_spectrum.py; validation/README.md, "Why
+// A diagnostic (validation/diagnostics/pressure_spectrum.py; validation/README.md, "Why
 // the meshes need pressure_stabilisation = 0.5"): writes the two operators of
 // the stabilised projection on the pressure unknowns of a case,
 //   OUT_A.mtx    A = S L P, the pressure matrix (linalg/poisson_solver.hpp)

@@ -10,7 +10,7 @@ how many eigenvalues have a negative real part (modes the correction -G q
 moves the wrong way: in the increment's two-level recurrence they have a root
 above 1 whatever tau/dt), the extremes, and where the most negative ones peak.
 
-    /usr/bin/python3 validation/pressure_spectrum.py CASE [--set KEY=VALUE ...]
+    /usr/bin/python3 validation/diagnostics/pressure_spectrum.py CASE [--set KEY=VALUE ...]
 """
 import argparse
 import subprocess
@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import scipy.io
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parent.parent.parent
 
 
 def main(argv=None):
