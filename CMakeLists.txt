@@ -96,18 +96,20 @@ if(EISPH_BUILD_TESTS)
   # ranks (each rank checks the distributed solve against the serial answer it
   # computes itself), and whole runs of build/eisph under mpirun against the
   # one-rank run (tests/mpi_runs_match.py). --oversubscribe: 3 ranks on 2 cores.
+  # RUN_SERIAL: ranks that share the cores with other tests spin in their
+  # collectives (3 ranks next to another test: 100 s for what takes 3 s alone).
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(EISPH_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   foreach(ranks 2 3)
     add_test(NAME MpiRanks${ranks}.PetscSolvers
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:eisph_tests>
                      --gtest_filter=PetscPressure.*:PetscCavityRun.*)
-    set_tests_properties(MpiRanks${ranks}.PetscSolvers PROPERTIES ENVIRONMENT "${EISPH_MPI_ENV}" TIMEOUT 900)
+    set_tests_properties(MpiRanks${ranks}.PetscSolvers PROPERTIES ENVIRONMENT "${EISPH_MPI_ENV}" TIMEOUT 900 RUN_SERIAL TRUE)
   endforeach()
   add_test(NAME MpiRun.MatchesOneRank
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/mpi_runs_match.py $<TARGET_FILE:eisph>
                    ${MPIEXEC_EXECUTABLE} ${CMAKE_BINARY_DIR}/mpi_runs_match)
-  set_tests_properties(MpiRun.MatchesOneRank PROPERTIES ENVIRONMENT "${EISPH_MPI_ENV}" TIMEOUT 900)
+  set_tests_properties(MpiRun.MatchesOneRank PROPERTIES ENVIRONMENT "${EISPH_MPI_ENV}" TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 
 if(EISPH_BUILD_BENCH)
