@@ -10,9 +10,10 @@
 # 49 s against 91 s), and the build is most of this script's time.
 # The tests that start PETSc (and so MPI) run apart, with the leaks openmpi
 # leaves at exit suppressed (lsan_petsc.supp); that needs LeakSanitizer's
-# slow unwinder, which the other tests are spared. The 3-rank PETSc tests run
-# in Release only (under the sanitizers 3 ranks on 2 cores took 118 s; the
-# 2-rank tests and the whole-run comparison, 2 and 3 ranks, run here).
+# slow unwinder, which the other tests are spared. Of the multi-rank tests
+# the sanitizers run the 2-rank PETSc tests (22 s); the 3-rank ones and the
+# whole-run comparison (MpiRun, 63 s here) run in Release only, which keeps
+# CI under 15 minutes (14 min 57 s from a fresh clone with them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,4 +31,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan_petsc.supp":fast_unwind_on_malloc=0 \
-  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests" -E '^MpiRanks3\.'
+  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$petsc_tests" -E '^(MpiRanks3|MpiRun)\.'
