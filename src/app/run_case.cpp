@@ -455,12 +455,11 @@ class CaseRun {
     const std::size_t n = particles.size(), ranks = static_cast<std::size_t>(process_count());
     const std::size_t rank = static_cast<std::size_t>(process_rank());
     const std::size_t first = n * rank / ranks, count = n * (rank + 1) / ranks - first;
-    const auto piece = [&](const auto& f) { return std::span(f.data(), f.size()).subspan(first, count); };
-    const auto field = [&](const Eigen::VectorXd& f) {
-      return std::span<const double>(f.data(), static_cast<std::size_t>(f.size())).subspan(first, count);
+    const auto piece = [&](const auto& f) {  // std::vector or Eigen::VectorXd
+      return std::span(f.data(), static_cast<std::size_t>(f.size())).subspan(first, count);
     };
     on_writing_rank(true, [&] {
-      snapshots_.write(s.time, {piece(particles.x), piece(particles.y), field(s.u), field(s.v), field(s.p),
+      snapshots_.write(s.time, {piece(particles.x), piece(particles.y), piece(s.u), piece(s.v), piece(s.p),
                                 piece(particles.volume), piece(kinds_)});
     });
     on_writing_rank(writes_, [&] { write_checkpoint_file(s); });
