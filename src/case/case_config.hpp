@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "boundary/boundary_options.hpp"
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 #include "linalg/solver_options.hpp"  // PressureSolver, Preconditioner
 #include "operators/operator_options.hpp"
 #include "physics/body_force.hpp"

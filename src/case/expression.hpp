@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 
 namespace eisph {
 

@@ -11,7 +11,7 @@
 // corners_move_with_lid.
 #pragma once
 
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {

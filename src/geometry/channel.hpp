@@ -1,4 +1,4 @@
-// The particle generator of the 2-D channel (case/geometry_spec.hpp): a fluid
+// The particle generator of the 2-D channel (geometry/domain_spec.hpp): a fluid
 // lattice between a lower and an upper wall curve, outside circular bodies,
 // closed by wall, inlet, outlet or periodic ends; boundary-type particles at
 // equal arc spacing along every boundary piece; dummy layers outside them.
@@ -21,7 +21,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {

@@ -2,7 +2,7 @@
 // and outside every body. Used to mark profile samples that fall in a solid.
 #pragma once
 
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 
 namespace eisph {
 

@@ -39,7 +39,7 @@
 
 #include <vector>
 
-#include "case/geometry_spec.hpp"
+#include "geometry/domain_spec.hpp"
 #include "geometry/gmsh_mesh.hpp"
 #include "geometry/mesh_domain.hpp"
 #include "particles/particle_set.hpp"

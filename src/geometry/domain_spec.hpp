@@ -1,5 +1,6 @@
-// The domain of a 2-D internal flow, as a case file describes it (plain data,
-// SI units). One shape serves every case: a channel from x = x_min to
+// The domain of a 2-D internal flow (plain data, SI units): the geometry
+// layer owns it; the case reader fills it from [cavity], [geometry] and
+// [mesh]. One shape serves every case: a channel from x = x_min to
 // x = x_max between a lower and an upper wall, each given as a curve; its two
 // ends are each a wall, a velocity inlet, a pressure outlet, or periodic (both
 // ends together); circular bodies sit inside it. The cavity is the channel
