@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "app/case_flow_solver.hpp"
 #include "case/case_reader.hpp"
 #include "solver/flow_solver.hpp"
 
@@ -18,7 +19,7 @@ using namespace eisph;
 void lagrangian_step(benchmark::State& state, const std::string& method, const std::string& courant) {
   const CaseConfig config = read_case(std::string(EISPH_SOURCE_DIR) + "/cases/cavity/re1000_n60.toml",
                                       {"solver.method=" + method, "time.courant=" + courant, "cavity.lid_corners=lid"});
-  const auto solver = make_flow_solver(config);
+  const auto solver = make_case_flow_solver(config);
   for (int k = 0; k < 20; ++k) solver->step();  // leave the impulsive start (wcsph: well before it diverges, t ~ 0.17 s)
   const PhaseTimes before = solver->phase_times();
   for (auto _ : state) benchmark::DoNotOptimize(solver->step());

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "case/case_reader.hpp"
 #include "linalg/petsc_session.hpp"
 #include "solver/eisph_solver.hpp"
@@ -31,7 +33,8 @@ CaseConfig load(const std::string& name, const std::string& solver, const std::s
 
 void step(benchmark::State& state, const std::string& name, const std::string& solver,
           const std::string& projection = "stabilised", const std::string& stepping = "steady") {
-  EisphSolver eisph(load(name, solver, projection, stepping));
+  const CaseConfig config = load(name, solver, projection, stepping);
+  EisphSolver eisph(flow_options_from(config), make_case_particles(config));
   for (int k = 0; k < 50; ++k) eisph.step();  // leave the impulsive start
   const PhaseTimes before = eisph.phase_times();
   for (auto _ : state) benchmark::DoNotOptimize(eisph.step());
@@ -49,7 +52,7 @@ void step(benchmark::State& state, const std::string& name, const std::string& s
 void setup(benchmark::State& state, const std::string& name, const std::string& solver) {
   const CaseConfig config = load(name, solver);
   for (auto _ : state) {
-    EisphSolver eisph(config);
+    EisphSolver eisph(flow_options_from(config), make_case_particles(config));
     benchmark::DoNotOptimize(eisph.dt());
   }
 }

@@ -12,10 +12,12 @@
 #include <numbers>
 #include <string>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_flow_solver.hpp"
+#include "app/case_particles.hpp"
 #include "case/case_reader.hpp"
 #include "case_file_test.hpp"
 #include "flow_test.hpp"
-#include "geometry/case_particles.hpp"
 #include "solver/eisph_solver.hpp"
 #include "solver/flow_solver.hpp"
 
@@ -137,13 +139,13 @@ TEST(BodyForceEvaluation, LagrangianSolversRefuseAFieldForce) {
     c.solver.method = method;
     c.fluid.body_force = BodyForce(SpaceTimeFunction::parse("y"), SpaceTimeFunction(0.0));
     try {
-      make_flow_solver(c);
+      make_case_flow_solver(c);
       ADD_FAILURE() << "no exception";
     } catch (const std::invalid_argument& error) {
       EXPECT_CONTAINS(error.what(), "body force must be constant");
     }
     c.fluid.body_force = BodyForce(0.0, -1.0);
-    EXPECT_NO_THROW(make_flow_solver(c));
+    EXPECT_NO_THROW(make_case_flow_solver(c));
   }
 }
 
@@ -186,7 +188,7 @@ TEST(BodyForceFlow, SteadySineProfileFromAForceField) {
   c.time.steady_tolerance = 1e-9;
   c.time.max_steps = 3000;
   c.solver.momentum_tolerance = 1e-8;
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   double residual = 1;
   for (int step = 0; step < 3000 && residual > 1e-9; ++step) residual = solver.step().steady_residual;
   EXPECT_LT(residual, 1e-9);
@@ -209,7 +211,7 @@ double ramp_error(TimeScheme scheme, double T, double dt, double lag = 0) {
   c.time.scheme = scheme;
   c.time.dt_max = dt;
   c.time.viscous_number = 100;  // dt_max sets the step
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   while (solver.state().time < T - 1e-12) solver.step(T - solver.state().time);
   return max_fluid_error(solver, sine_profile, U);
 }

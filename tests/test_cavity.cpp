@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "flow_test.hpp"
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "geometry/cavity.hpp"
 #include "solver/eisph_solver.hpp"
@@ -97,7 +99,7 @@ CavityResult run_cavity(ProjectionScheme scheme, DummyVelocityRule rule, double 
   }
   c.solver.dummy_velocity = rule;
   c.solver.projection = scheme;
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   StepResult r;
   while (solver.state().time < 60.0) {
     r = solver.step();
@@ -189,7 +191,7 @@ TEST(CavityShort, FieldsStayFiniteAndWallsHoldTheirVelocity) {
     CaseConfig c = cavity_case(12);
     c.solver.projection = scheme;
     eisph::testing::use_explicit_predictor(c);
-    EisphSolver solver(c);
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     for (int k = 0; k < 50; ++k) solver.step();
     const auto& s = solver.state();
     const auto& particles = solver.particles();
@@ -234,7 +236,7 @@ TEST(CavityRe100, PressureSolversReachTheSameSteadyState) {
       // The mirror rule: with the quadratic rule, the paper's projection and
       // the cg solver's lagged dummies (below) blow up on this 16 x 16 case.
       c.solver.dummy_velocity = DummyVelocityRule::mirror;
-      EisphSolver solver(c);
+      EisphSolver solver(flow_options_from(c), make_case_particles(c));
       StepResult r;
       do {
         r = solver.step();

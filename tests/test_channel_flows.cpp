@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "case/case_config.hpp"
 #include "flow_test.hpp"
 #include "operators/mls_interpolation.hpp"
@@ -39,7 +41,7 @@ TEST(ChannelFlowCouette, StartUpMatchesTheExactSeriesAtFourTimes) {
   c.reference.velocity = U0;
   c.fluid.nu = nu;
   c.time.dt_max = 0.005;  // as cases/couette.toml: the CFL step of U0 would be dx/U0 = 6.7 s
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   const auto pts = across(0.05, d, 31);
   const SparseMatrix sample = build_mls_interpolation(solver.particles(), solver.kernel(), pts);
   for (const double t : {0.1, 0.5, 1.0, 3.0}) {
@@ -68,7 +70,7 @@ TEST(ChannelFlowPoiseuille, InletAndOutletGiveTheParabolaAndThePressureDrop) {
   c.geometry.right.kind = EndKind::outlet;
   c.reference.velocity = U;
   c.fluid.nu = nu;
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   ASSERT_FALSE(solver.pressure_singular());
   StepResult r;
   do r = solver.step();

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "app/case_flow_solver.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "geometry/cavity.hpp"
 #include "kernel/quartic_kernel.hpp"
@@ -161,7 +162,7 @@ TEST(KrylovPressure, LisphRunsTheSameWithTheIterativeAndTheDirectSolve) {
     c.time.courant = 1.0;
     c.solver.lisph_pressure_solver = which;
     c.solver.lisph_tolerance = 1e-10;
-    auto solver = make_flow_solver(c);
+    auto solver = make_case_flow_solver(c);
     for (int k = 0; k < 30; ++k) solver->step();
     return solver;
   };

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "flow_test.hpp"
+#include "app/case_flow_solver.hpp"
 #include "geometry/cavity.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/sph_operators.hpp"
@@ -71,7 +72,7 @@ void couette_start_up(SolverMethod method, double courant, double bound, WcsphSc
   const double d = 0.1, U0 = 0.001, nu = 1e-3;
   CaseConfig c = couette_case(d, 0.1, d / 15, U0, nu, method, courant);
   c.solver.wcsph_scheme = scheme;
-  auto solver = make_flow_solver(c);
+  auto solver = make_case_flow_solver(c);
   std::vector<SamplePoint> pts;
   for (int k = 0; k < 31; ++k) pts.push_back({0.05, d * k / 30});
   for (const double t : {0.1, 0.5, 1.0, 3.0}) {
@@ -139,7 +140,7 @@ CavityRun run_cavity(SolverMethod method, double courant, double until,
                      ProjectionScheme lisph_projection = CaseConfig{}.solver.lisph_projection) {
   CaseConfig c = cavity_case(20, 0.01, method, courant);
   c.solver.lisph_projection = lisph_projection;
-  CavityRun run{make_flow_solver(c)};
+  CavityRun run{make_case_flow_solver(c)};
   while (run.solver->state().time < until - 0.5 * run.solver->dt()) {
     run.solver->step();
     run.max_density = std::max(run.max_density, density_deviation(*run.solver));
@@ -347,7 +348,7 @@ namespace {
 // failed at t ~ 35 s on the 60 x 60 cavity at Re = 1000): it is taken out,
 // counted as isolated, and the step goes on without it.
 TEST(LagrangianCavity, LisphTakesOutAParticleAloneInAVoid) {
-  const auto solver = make_flow_solver(cavity_case(20, 0.01, SolverMethod::lisph, 1.0));
+  const auto solver = make_case_flow_solver(cavity_case(20, 0.01, SolverMethod::lisph, 1.0));
   const ParticleSet& ps = solver->particles();
   std::size_t centre = ps.size();
   for (std::size_t a = 0; a < ps.size(); ++a)
@@ -438,7 +439,7 @@ TEST(LagrangianCouette, TvfStartUpMatchesTheExactSeries) {
 TEST(LagrangianCavityLong, TvfRunsTheCavityLosesNoParticleAndFollowsEisph) {
   CaseConfig c = cavity_case(20, 0.01, SolverMethod::wcsph, wcsph_default_courant);
   c.solver.wcsph_scheme = WcsphScheme::tvf;
-  CavityRun run{make_flow_solver(c)};
+  CavityRun run{make_case_flow_solver(c)};
   const double t = 2.0;
   double early_density = 0;
   while (run.solver->state().time < t - 0.5 * run.solver->dt()) {

@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "case/case_config.hpp"
 #include "flow_test.hpp"
 #include "operators/mls_interpolation.hpp"
@@ -73,7 +75,7 @@ struct Answer {
 };
 
 Answer run(const CaseConfig& c, const std::vector<SamplePoint>& stations) {
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   StepResult r;
   do r = solver.step();
   while (r.steady_residual > 1e-5 && solver.state().time < 20.0 && std::isfinite(r.max_speed));

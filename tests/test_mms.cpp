@@ -13,6 +13,8 @@
 #include <numbers>
 #include <string>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "case/case_reader.hpp"
 #include "solver/eisph_solver.hpp"
 
@@ -39,7 +41,7 @@ MmsErrors run_mms(int n, const std::vector<std::string>& extra = {}, const std::
   if (!mesh) overrides.push_back("geometry.dx=" + std::to_string(1.0 / n));
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseConfig config = read_case(file, overrides);
-  EisphSolver solver(config);
+  EisphSolver solver(flow_options_from(config), make_case_particles(config));
   MmsErrors e{};
   e.residual = 1;
   while (e.steps < config.time.max_steps && e.residual >= config.time.steady_tolerance) {

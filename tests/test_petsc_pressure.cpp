@@ -16,9 +16,10 @@
 
 #include <Eigen/Core>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "case/case_reader.hpp"
-#include "geometry/case_particles.hpp"
 #include "geometry/cavity.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "neighbours/neighbour_pairs.hpp"
@@ -223,7 +224,7 @@ TEST_F(PetscCavityRun, AmgReachesTheDirectSteadyState) {
   std::vector<long> steps;
   for (const char* kind : {"direct", "amg"}) {
     const CaseConfig c = read_case(file, {std::string("solver.pressure_solver=") + kind});
-    EisphSolver solver(c);
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     StepResult r;
     do r = solver.step();
     while (r.steady_residual > c.time.steady_tolerance && solver.state().step < 2000);
@@ -257,7 +258,8 @@ TEST_F(PetscCavityRun, MomentumThroughKspMatchesEigen) {
   std::vector<FlowState> states;
   std::vector<long> iterations;
   for (const char* kind : {"bicgstab", "petsc"}) {
-    EisphSolver solver(read_case(file, {std::string("solver.momentum_solver=") + kind}));
+    const CaseConfig c = read_case(file, {std::string("solver.momentum_solver=") + kind});
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     long total = 0;
     for (int k = 0; k < 30; ++k) total += solver.step().momentum.iterations;
     states.push_back(solver.state());
@@ -272,7 +274,8 @@ TEST_F(PetscCavityRun, MomentumThroughKspMatchesEigen) {
   EXPECT_LT(du, 1e-10);
   EXPECT_LT(dv, 1e-10);
   EXPECT_LT(dp, 1e-10);
-  EisphSolver misspelt(read_case(file, {"solver.momentum_solver=petsc", "solver.momentum_petsc_options=-ksp_typo bcgs"}));
+  const CaseConfig typo = read_case(file, {"solver.momentum_solver=petsc", "solver.momentum_petsc_options=-ksp_typo bcgs"});
+  EisphSolver misspelt(flow_options_from(typo), make_case_particles(typo));
   try {
     misspelt.step();
     ADD_FAILURE() << "no exception";

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "app/case_particles.hpp"
 #include "app/run_case.hpp"
 #include "case/case_reader.hpp"
 #include "case/run_size.hpp"
-#include "geometry/case_particles.hpp"
 #include "scratch_dir.hpp"
 
 namespace eisph {

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "app/run_case.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "case/case_reader.hpp"
@@ -117,7 +119,7 @@ TEST_F(ShedCase, BadAngularVelocityIsOneLineNamingTheKey) {
 // dummies take from them: u = E u_M + g must still equal apply_velocity.
 TEST_F(ShedCase, PrescribedVelocityChangeReachesDummiesAndOffsets) {
   const CaseConfig c = read_case(write_case(coarse_case("0")));
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   const ParticleSet& p = solver.particles();
   BoundaryConditions bc(p, DummyVelocityRule::mirror, OutletPressure::extrapolate);
   std::vector<int> wall;
@@ -163,7 +165,7 @@ struct ShortRun {
 // dx = 0.02 (2,022 particles), CFL 1: dt from 0.1 s down to ~0.05 s as the flow
 // speeds up round the cylinder, about 50 steps to t = 2.5 s.
 ShortRun short_run(const CaseConfig& c) {
-  EisphSolver solver(c);
+  EisphSolver solver(flow_options_from(c), make_case_particles(c));
   const ParticleSet& p = solver.particles();
   const SurfaceDiagnostics diagnostics(p, solver.kernel(), c.fluid.rho, c.fluid.nu);
   const CircleBody& body = c.geometry.bodies[0];

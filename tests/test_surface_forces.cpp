@@ -86,7 +86,7 @@ TEST(SurfaceForces, ConsistentLaplacianIsExactForLinearFieldsNextToTheBody) {
     double plain_worst = 0, consistent_worst = 0;
     for (const auto correction : {LaplacianCorrection::none, LaplacianCorrection::consistent}) {
       ParticleSet p = make_channel(cylinder_channel(dx));
-      CaseConfig::Kernel k;
+      OperatorOptions k;
       k.laplacian_correction = correction;
       const SphOperators ops = build_sph_operators(p, k, PressureGradient::difference);
       const auto n = static_cast<Eigen::Index>(p.size());

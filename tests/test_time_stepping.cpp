@@ -14,10 +14,11 @@
 
 #include <Eigen/Core>
 
+#include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "case/case_config.hpp"
 #include "flow_test.hpp"
-#include "geometry/case_particles.hpp"
 #include "geometry/cavity.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "operators/operator_set.hpp"
@@ -167,7 +168,7 @@ std::vector<std::vector<double>> couette_runs(TimeScheme scheme, std::vector<dou
     c.time.scheme = scheme;
     c.time.dt_max = dt;
     c.solver.momentum_tolerance = 1e-12;
-    EisphSolver solver(c);
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     runs.push_back(profile_at(solver, t, points));
     if (exact_error) {
       double e = 0;
@@ -221,7 +222,7 @@ TEST(TimeOrder, Bdf2IsSecondOrderOnBodyForcePoiseuilleStartUp) {
     c.time.dt_max = dt;
     c.time.viscous_number = 10;  // dt_max sets the step (nu dt/dx^2 = 2.6 at dt = 0.1)
     c.solver.momentum_tolerance = 1e-12;
-    EisphSolver solver(c);
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     runs.push_back(profile_at(solver, t, points));
     exact_error = 0;
     for (std::size_t k = 0; k < points.size(); ++k)
@@ -277,7 +278,7 @@ TEST(SteadyMode, ReachesTheStateTimeMarchingTendsTo) {
     c.time.mode = mode;
     c.time.cfl = mode == TimeMode::steady ? steady_default_cfl : transient_default_cfl;
     c.solver.momentum_tolerance = 1e-8;
-    EisphSolver solver(c);
+    EisphSolver solver(flow_options_from(c), make_case_particles(c));
     StepResult r;
     do r = solver.step();
     while (r.steady_residual > 1e-8 && solver.state().step < 20000);

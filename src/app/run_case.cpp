@@ -20,6 +20,7 @@
 
 #include "analysis/periodic_signal.hpp"
 #include "analysis/windowed_steadiness.hpp"
+#include "app/case_flow_options.hpp"
 #include "app/progress.hpp"
 #include "case/run_size.hpp"
 #include "geometry/channel.hpp"
@@ -227,7 +228,7 @@ class CaseRun {
         out_(std::move(out)),
         writes_(process_rank() == 0),
         domain_(make_domain(config)),
-        solver_ptr_(make_flow_solver(config, std::move(domain_.particles), domain_.in_fluid)),
+        solver_ptr_(make_flow_solver(flow_options_from(config), std::move(domain_.particles), domain_.in_fluid)),
         solver_(*solver_ptr_),
         method_(solver_.describe()),
         layout_hash_(particle_layout_hash(solver_.particles())),

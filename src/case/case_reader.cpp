@@ -105,9 +105,10 @@ struct KeyDescriptor {
   std::string_view table() const { return std::string_view(name).substr(0, name.rfind('.')); }
 };
 
-// The field `config.*section.*member`, as a callable.
-template <class Section, class T>
-auto member(Section CaseConfig::*section, T Section::*field) {
+// The field `config.*section.*member`, as a callable (a field of Section or
+// of its base: CaseConfig::Time's TimeSteppingOptions).
+template <class Section, class Owner, class T>
+auto member(Section CaseConfig::*section, T Owner::*field) {
   return [section, field](CaseConfig& config, std::size_t) -> T& { return config.*section.*field; };
 }
 

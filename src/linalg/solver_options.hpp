@@ -1,7 +1,7 @@
 // The options of the linear-algebra layer: plain data, owned here. The case
 // reader fills the case file's [solver] keys with these enums, and the flow
-// solvers translate CaseConfig into the structs below (nothing in linalg/
-// reads the case file).
+// solvers translate their options (solver/flow_options.hpp) into the structs
+// below (nothing in linalg/ reads the case file).
 #pragma once
 
 #include <string>

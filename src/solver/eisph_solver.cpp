@@ -6,8 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "geometry/case_particles.hpp"
-
 namespace eisph {
 
 namespace {
@@ -15,7 +13,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
-                                  const ParticleSet& particles, const CaseConfig::Solver& settings) {
+                                  const ParticleSet& particles, const MethodOptions& settings) {
   PressureSystem system = fold_pressure_system(laplacian, boundary, particles);
   PoissonSolverOptions options;  // the case file's [solver] keys, in linalg's terms
   options.kind = settings.pressure_solver;
@@ -27,17 +25,17 @@ PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryC
   return PoissonSolver(std::move(system.A), std::move(system.A_s), options, std::move(system.mean_weights));
 }
 
-ConvectiveTimeStepOptions cfl_options(const CaseConfig& config) {
+ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
   ConvectiveTimeStepOptions options;
-  options.cfl = config.time.cfl;
-  options.dt_max = config.time.dt_max;
-  options.viscous_number = config.time.viscous_number;
+  options.cfl = flow.time.cfl;
+  options.dt_max = flow.time.dt_max;
+  options.viscous_number = flow.time.viscous_number;
   // The explicit predictor keeps eq. 22's viscous bound instead (next_time_step).
-  if (config.solver.momentum == MomentumScheme::semi_implicit) options.nu = config.fluid.nu;
+  if (flow.solver.momentum == MomentumScheme::semi_implicit) options.nu = flow.fluid.nu;
   return options;
 }
 
-MomentumSolverOptions momentum_options(const CaseConfig::Solver& solver) {
+MomentumSolverOptions momentum_options(const MethodOptions& solver) {
   MomentumSolverOptions options;
   options.tolerance = solver.momentum_tolerance;
   options.max_iterations = solver.max_iterations;
@@ -48,25 +46,23 @@ MomentumSolverOptions momentum_options(const CaseConfig::Solver& solver) {
 
 }  // namespace
 
-EisphSolver::EisphSolver(const CaseConfig& config) : EisphSolver(config, make_case_particles(config)) {}
-
-EisphSolver::EisphSolver(const CaseConfig& config, ParticleSet particles)
-    : config_(config),
+EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
+    : options_(options),
       particles_(std::move(particles)),
-      kernel_(config.kernel.h_over_dx * particles_.dx),
-      operators_(build_sph_operators(particles_, config.kernel, config.solver.pressure_gradient)),
-      boundary_(particles_, config.solver.dummy_velocity, config.solver.outlet_pressure, kernel_.h(),
-                config.solver.wall_pressure),
-      poisson_(make_poisson_solver(laplacian_, boundary_, particles_, config.solver)),
-      cfl_step_(particles_, config.reference.velocity, cfl_options(config)),
-      u_ref_(config.reference.velocity),
-      l_ref_(config.reference.length),
-      rho_(config.fluid.rho),
-      nu_(config.fluid.nu),
-      body_force_(config.fluid.body_force) {
+      kernel_(options.kernel.h_over_dx * particles_.dx),
+      operators_(build_sph_operators(particles_, options.kernel, options.solver.pressure_gradient)),
+      boundary_(particles_, options.solver.dummy_velocity, options.solver.outlet_pressure, kernel_.h(),
+                options.solver.wall_pressure),
+      poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver)),
+      cfl_step_(particles_, options.reference.velocity, cfl_options(options)),
+      u_ref_(options.reference.velocity),
+      l_ref_(options.reference.length),
+      rho_(options.fluid.rho),
+      nu_(options.fluid.nu),
+      body_force_(options.fluid.body_force) {
   body_force_.evaluate(particles_, 0.0, force_x_, force_y_);
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
-  dt_eq22_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);
+  dt_eq22_ = eisph_time_step(options.time.courant, kernel_.h(), u_ref_, nu_);
   t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
   const auto n = static_cast<Eigen::Index>(particles_.size());
   momentum_mask_ = Eigen::VectorXd::Zero(n);
@@ -74,7 +70,7 @@ EisphSolver::EisphSolver(const CaseConfig& config, ParticleSet particles)
     const ParticleKind k = particles_.kind[static_cast<std::size_t>(a)];
     if (k == ParticleKind::fluid || k == ParticleKind::outlet) momentum_mask_[a] = 1.0;
   }
-  for (const CircleBody& body : config.geometry.bodies) {
+  for (const CircleBody& body : options.bodies) {
     if (!body.spins()) continue;
     const auto& names = particles_.group_names;
     const auto group = static_cast<int>(std::find(names.begin(), names.end(), body.name) - names.begin());
@@ -113,17 +109,17 @@ EisphSolver::EisphSolver(const CaseConfig& config, ParticleSet particles)
     if (particles_.kind[static_cast<std::size_t>(unknowns[k])] != ParticleKind::fluid)  // wall or inlet
       wall_rows_[static_cast<Eigen::Index>(k)] = 1.0;
   fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
-  if (config.solver.projection == ProjectionScheme::stabilised) tau_ = config.solver.pressure_stabilisation * t_ref_;
-  if (config.solver.momentum == MomentumScheme::semi_implicit)
-    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(config.solver));
-  if (config.time.mode == TimeMode::steady && config.time.anderson_depth > 0) {
+  if (options.solver.projection == ProjectionScheme::stabilised) tau_ = options.solver.pressure_stabilisation * t_ref_;
+  if (options.solver.momentum == MomentumScheme::semi_implicit)
+    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(options.solver));
+  if (options.time.mode == TimeMode::steady && options.time.anderson_depth > 0) {
     // Unknowns scaled by U_ref (velocities) and rho U_ref^2 (pressures).
     const auto m = static_cast<Eigen::Index>(boundary_.momentum_particles().size());
     const auto q = static_cast<Eigen::Index>(unknowns.size());
     Eigen::VectorXd weights(2 * m + q);
     weights.head(2 * m).setConstant(1.0 / (u_ref_ * u_ref_));
     weights.tail(q).setConstant(1.0 / std::pow(rho_ * u_ref_ * u_ref_, 2));
-    anderson_ = std::make_unique<AndersonAcceleration>(config.time.anderson_depth, 1.0, std::move(weights));
+    anderson_ = std::make_unique<AndersonAcceleration>(options.time.anderson_depth, 1.0, std::move(weights));
   }
   dt_ = next_time_step();
   set_pressure_time(dt_);
@@ -161,11 +157,11 @@ void EisphSolver::set_body_spin(double time) {
 // viscous bound under the CFL rule; transient runs grow dt by at most 20 %
 // a step and at most double the last step taken (after landing on an output time).
 double EisphSolver::next_time_step() const {
-  if (config_.time.step == TimeStepRule::eq22) return dt_eq22_;
-  const bool transient = config_.time.mode == TimeMode::transient;
+  if (options_.time.step == TimeStepRule::eq22) return dt_eq22_;
+  const bool transient = options_.time.mode == TimeMode::transient;
   double dt = cfl_step_.next(state_.u, state_.v, transient ? dt_planned_ : 0.0);
   if (transient && dt_prev_ > 0) dt = std::min(dt, 2 * dt_prev_);
-  if (!momentum_) dt = std::min(dt, config_.time.courant * 0.125 * kernel_.h() * kernel_.h() / nu_);
+  if (!momentum_) dt = std::min(dt, options_.time.courant * 0.125 * kernel_.h() * kernel_.h() / nu_);
   return dt;
 }
 
@@ -174,7 +170,7 @@ double EisphSolver::next_time_step() const {
 void EisphSolver::set_pressure_time(double dt_p) {
   if (dt_p == dt_p_) return;
   dt_p_ = dt_p;
-  if (config_.solver.projection != ProjectionScheme::stabilised) return;
+  if (options_.solver.projection != ProjectionScheme::stabilised) return;
   omega_ = std::min(1.0, dt_p / tau_);
   // The closed cavity's incompatible part is removed along z = 1 on fluid
   // rows and dt_p/t_ref on wall rows: the fluid rows carry 1/dt_p and the
@@ -201,7 +197,7 @@ void EisphSolver::explicit_predictor() {
     u_star_ += dt_ * force_x_;
     v_star_ += dt_ * force_y_;
   }
-  if (config_.solver.projection == ProjectionScheme::stabilised) {
+  if (options_.solver.projection == ProjectionScheme::stabilised) {
     u_star_ -= (dt_ / rho_) * grad_px_;
     v_star_ -= (dt_ / rho_) * grad_py_;
   }
@@ -217,7 +213,7 @@ void EisphSolver::explicit_predictor() {
 MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  const bool bdf2 = config_.time.mode == TimeMode::transient && config_.time.scheme == TimeScheme::bdf2 &&
+  const bool bdf2 = options_.time.mode == TimeMode::transient && options_.time.scheme == TimeScheme::bdf2 &&
                     u_prev_.size() == u.size() && dt_prev_ > 0;
   double a0 = 1, a1 = -1, a2 = 0;
   if (bdf2) {
@@ -239,7 +235,7 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
     bu += force_x_;
     bv += force_y_;
   }
-  if (config_.solver.projection == ProjectionScheme::stabilised) {
+  if (options_.solver.projection == ProjectionScheme::stabilised) {
     bu -= grad_px_ / rho_;
     bv -= grad_py_ / rho_;
   }
@@ -331,8 +327,8 @@ void EisphSolver::accelerate(const Eigen::VectorXd& x_before, StepResult& result
 }
 
 StepResult EisphSolver::take_step(double max_dt) {
-  const bool stabilised = config_.solver.projection == ProjectionScheme::stabilised;
-  const bool steady_mode = config_.time.mode == TimeMode::steady;
+  const bool stabilised = options_.solver.projection == ProjectionScheme::stabilised;
+  const bool steady_mode = options_.time.mode == TimeMode::steady;
   const Eigen::VectorXd x_before = steady_mode ? pack_state() : Eigen::VectorXd();
   StepResult result;
   if (state_.step > 0) dt_ = next_time_step();
@@ -382,7 +378,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * (gradient_.x * q_all_);
   Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * (gradient_.y * q_all_);
   boundary_.apply_velocity(u_new, v_new);
-  if (momentum_ && !steady_mode && config_.time.scheme == TimeScheme::bdf2) {
+  if (momentum_ && !steady_mode && options_.time.scheme == TimeScheme::bdf2) {
     u_prev_ = u;
     v_prev_ = v;
   }

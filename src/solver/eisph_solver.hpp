@@ -38,7 +38,6 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "boundary/boundary_conditions.hpp"
-#include "case/case_config.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "linalg/poisson_solver.hpp"
 #include "neighbours/neighbour_pairs.hpp"
@@ -47,6 +46,7 @@
 #include "particles/particle_set.hpp"
 #include "physics/body_force.hpp"
 #include "solver/anderson_acceleration.hpp"
+#include "solver/flow_options.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/implicit_momentum.hpp"
 #include "solver/time_step.hpp"
@@ -55,10 +55,8 @@ namespace eisph {
 
 class EisphSolver final : public FlowSolver {
  public:
-  // On the particles the app made of the case (geometry/case_particles.hpp),
-  // or, in the one-argument form, on make_case_particles(config).
-  EisphSolver(const CaseConfig& config, ParticleSet particles);
-  explicit EisphSolver(const CaseConfig& config);
+  // On the particles the app made of the case (app/case_particles.hpp).
+  EisphSolver(const FlowOptions& options, ParticleSet particles);
 
   SolverMethod method() const override { return SolverMethod::eisph; }
   const ParticleSet& particles() const override { return particles_; }
@@ -107,7 +105,7 @@ class EisphSolver final : public FlowSolver {
 
   // First member, so that setup_seconds() covers the whole construction.
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
-  CaseConfig config_;
+  FlowOptions options_;
   ParticleSet particles_;
   QuarticKernel kernel_;                  // at the smallest spacing dx: the time step's h
   SphOperators operators_;                // built once (operators/operator_set.hpp)

@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "geometry/case_particles.hpp"
-#include "geometry/fluid_region.hpp"
 #include "solver/eisph_solver.hpp"
 #include "solver/lisph_solver.hpp"
 #include "solver/wcsph_solver.hpp"
@@ -31,20 +29,10 @@ void FlowSolver::set_placement(const ParticlePlacement&) {
   throw std::logic_error("set_placement: this method's particles do not move");
 }
 
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config) {
-  return make_flow_solver(config, make_case_particles(config));
-}
-
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain) {
-  if (config.solver.method == SolverMethod::eisph) return std::make_unique<EisphSolver>(config, std::move(particles));
-  if (!in_domain) {
-    const double tolerance = 1e-9 * config.geometry.dx;
-    in_domain = [geometry = config.geometry, tolerance](double x, double y) {
-      return in_fluid(geometry, x, y, tolerance);
-    };
-  }
-  if (config.solver.method == SolverMethod::lisph) return std::make_unique<LisphSolver>(config, std::move(particles), std::move(in_domain));
-  return std::make_unique<WcsphSolver>(config, std::move(particles), std::move(in_domain));
+std::unique_ptr<FlowSolver> make_flow_solver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain) {
+  if (options.solver.method == SolverMethod::eisph) return std::make_unique<EisphSolver>(options, std::move(particles));
+  if (options.solver.method == SolverMethod::lisph) return std::make_unique<LisphSolver>(options, std::move(particles), std::move(in_domain));
+  return std::make_unique<WcsphSolver>(options, std::move(particles), std::move(in_domain));
 }
 
 }  // namespace eisph

@@ -19,9 +19,9 @@
 
 #include <Eigen/Core>
 
-#include "case/case_config.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "linalg/poisson_solver.hpp"
+#include "solver/flow_options.hpp"
 #include "solver/implicit_momentum.hpp"
 #include "particles/particle_set.hpp"
 #include "solver/method_report.hpp"
@@ -115,11 +115,9 @@ class FlowSolver {
   virtual StepResult take_step(double max_dt) = 0;
 };
 
-// The solver of config.solver.method, on `particles` (the app makes them once,
-// geometry/case_particles.hpp). `in_domain` (Lagrangian methods): the fluid
-// region; empty: in_fluid(config.geometry, x, y) (geometry/fluid_region.hpp).
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain = {});
-// The same on make_case_particles(config).
-std::unique_ptr<FlowSolver> make_flow_solver(const CaseConfig& config);
+// The solver of options.solver.method, on `particles` (the app makes them
+// once, app/case_particles.hpp). `in_domain`: the fluid region, which the
+// Lagrangian methods need (they throw std::invalid_argument without it).
+std::unique_ptr<FlowSolver> make_flow_solver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain = {});
 
 }  // namespace eisph

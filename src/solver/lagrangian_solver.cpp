@@ -9,24 +9,24 @@
 
 namespace eisph {
 
-LagrangianSolver::LagrangianSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain,
+LagrangianSolver::LagrangianSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain,
                                    const char* name)
-    : config_(config),
+    : options_(options),
       in_domain_(std::move(in_domain)),
       particles_(std::move(particles)),
-      kernel_(config.kernel.h_over_dx * particles_.dx),
+      kernel_(options.kernel.h_over_dx * particles_.dx),
       inactive_(particles_.size(), false),
-      u_ref_(config.reference.velocity),
-      l_ref_(config.reference.length),
-      nu_(config.fluid.nu),
-      force_x_(config.fluid.body_force.x().constant()),  // the reader refuses a field force for lisph, wcsph
-      force_y_(config.fluid.body_force.y().constant()) {
+      u_ref_(options.reference.velocity),
+      l_ref_(options.reference.length),
+      nu_(options.fluid.nu),
+      force_x_(options.fluid.body_force.x().constant()),  // the reader refuses a field force for lisph, wcsph
+      force_y_(options.fluid.body_force.y().constant()) {
   if (!(u_ref_ > 0) || !(l_ref_ > 0))
     throw std::invalid_argument(std::string(name) + ": reference velocity and length must be > 0");
   if (!in_domain_) throw std::invalid_argument(std::string(name) + ": no domain test");
-  if (!config.fluid.body_force.is_constant())
+  if (!options.fluid.body_force.is_constant())
     throw std::invalid_argument(std::string(name) + ": the body force must be constant (fluid.body_force numbers)");
-  assign_initial_volumes(particles_, config.kernel);  // eq. 23 on a mesh, then fixed
+  assign_initial_volumes(particles_, options.kernel);  // eq. 23 on a mesh, then fixed
   state_ = initial_flow_state(particles_);            // walls and inlets moving from t = 0, outlets at their pressure
 }
 

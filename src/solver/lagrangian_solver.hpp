@@ -40,10 +40,10 @@ class LagrangianSolver : public FlowSolver {
   void set_placement(const ParticlePlacement& placement) override;  // set_positions, then the loss counts if given
 
  protected:
-  // The case's particles (made by the app, geometry/case_particles.hpp), its
+  // The case's particles (made by the app, app/case_particles.hpp), its
   // kernel, fluid and reference values; the state starts as initial_flow_state(). Throws std::invalid_argument for a
   // reference velocity or length that is not > 0, or no domain test.
-  LagrangianSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain, const char* name);
+  LagrangianSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain, const char* name);
 
   // The wall guard and the loss test after the positions' update (the last
   // act of every step); the state's time and step advance by one dt.
@@ -57,7 +57,7 @@ class LagrangianSolver : public FlowSolver {
   static Eigen::VectorXd fluid_indicator(const ParticleSet& ps);
 
   std::chrono::steady_clock::time_point setup_start_ = std::chrono::steady_clock::now();
-  CaseConfig config_;
+  FlowOptions options_;
   DomainTest in_domain_;
   ParticleSet particles_;  // all particles; fluid positions change
   QuarticKernel kernel_;

@@ -17,7 +17,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-KrylovPressureOptions krylov_options(const CaseConfig::Solver& solver) {
+KrylovPressureOptions krylov_options(const MethodOptions& solver) {
   KrylovPressureOptions options;
   if (solver.lisph_pressure_solver == PressureSolver::amg) options.kind = PressureSolver::amg;
   options.petsc_options = solver.petsc_options;
@@ -29,12 +29,12 @@ KrylovPressureOptions krylov_options(const CaseConfig::Solver& solver) {
 
 }  // namespace
 
-LisphSolver::LisphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain)
-    : LagrangianSolver(config, std::move(particles), std::move(in_domain), "LisphSolver"),
-      rho_(config.fluid.rho),
-      krylov_(krylov_options(config.solver)) {
-  dt_nominal_ = dt_ = eisph_time_step(config.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
-  tau_ = config.solver.lisph_stabilisation * eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);
+LisphSolver::LisphSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain)
+    : LagrangianSolver(options, std::move(particles), std::move(in_domain), "LisphSolver"),
+      rho_(options.fluid.rho),
+      krylov_(krylov_options(options.solver)) {
+  dt_nominal_ = dt_ = eisph_time_step(options.time.courant, kernel_.h(), u_ref_, nu_);  // eq. 22; C_t = 1 unless the case sets it
+  tau_ = options.solver.lisph_stabilisation * eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);
   singular_ = particles_.count(ParticleKind::outlet) == 0;  // until the first step builds the matrix
   finish_setup();
 }
@@ -59,7 +59,7 @@ StepResult LisphSolver::take_step(double max_dt) {
   // 1. Rebuild at x*: pairs, D, G, L, boundary maps; then A = S L P and its factorisation.
   auto start = Clock::now();
   // Volumes as they are: V_a = m_a / rho, fixed (eq. 23 once, at the start, on a mesh).
-  const SphOperators op = build_sph_operators(ps, config_.kernel, config_.solver.pressure_gradient, VolumeRule::keep);
+  const SphOperators op = build_sph_operators(ps, options_.kernel, options_.solver.pressure_gradient, VolumeRule::keep);
   // A fluid particle alone in a void (no particle within its support) would
   // make the pressure matrix singular: it is taken out, counted, and the step
   // starts again without it.
@@ -74,16 +74,16 @@ StepResult LisphSolver::take_step(double max_dt) {
     times_.neighbours_operators += seconds_since(start);
     return take_step(max_dt);
   }
-  const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
+  const BoundaryConditions boundary(ps, options_.solver.dummy_velocity, options_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);
   start = Clock::now();
   PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
   // bicgstab, amg: a Krylov solve warm-started from the last step
   // (KrylovPressureSolver); direct: PoissonSolver, its set-up (an LU) every step.
   PoissonSolverOptions settings;
-  settings.kind = config_.solver.lisph_pressure_solver;
-  settings.tolerance = config_.solver.lisph_tolerance;
-  settings.max_iterations = config_.solver.max_iterations;
+  settings.kind = options_.solver.lisph_pressure_solver;
+  settings.tolerance = options_.solver.lisph_tolerance;
+  settings.max_iterations = options_.solver.max_iterations;
   const bool krylov = settings.kind == PressureSolver::bicgstab || settings.kind == PressureSolver::amg;
   std::optional<PoissonSolver> poisson;
   if (krylov) {
@@ -110,7 +110,7 @@ StepResult LisphSolver::take_step(double max_dt) {
   if (force_y_ != 0.0) v_star.array() += dt_ * force_y_;
   // stabilised: p^n on the particles as they are now (the dummies' by the
   // prolongation) and u* carrying -dt/rho G p^n.
-  const bool stabilised = config_.solver.lisph_projection == ProjectionScheme::stabilised;
+  const bool stabilised = options_.solver.lisph_projection == ProjectionScheme::stabilised;
   Eigen::VectorXd p_n, gpx, gpy;
   if (stabilised) {
     p_n = boundary.pressure_prolongation() * (boundary.unknown_rows() * gather(state_.p, active)) +
@@ -175,9 +175,9 @@ StepResult LisphSolver::take_step(double max_dt) {
     particles_.y[b] = y_n[a] + 0.5 * dt_ * (v[e] + v_new[e]);
   }
   // 5b. Particle shifting (moving_particles.hpp), with the pairs at x*.
-  const Shifting law{config_.solver.particle_shifting, config_.solver.fickian_shifting, config_.kernel.h_over_dx};
+  const Shifting law{options_.solver.particle_shifting, options_.solver.fickian_shifting, options_.kernel.h_over_dx};
   // The shift per step is that of the eq. 22 step at C_t = 1 whatever C_t (see the header).
-  const double shift_dt = dt_ / std::min(1.0, config_.time.courant);
+  const double shift_dt = dt_ / std::min(1.0, options_.time.courant);
   shift_particles(ps, op.pairs, active, law, result.max_speed, shift_dt, u_new, v_new, particles_);
   scatter(u_new, active, state_.u);
   scatter(v_new, active, state_.v);

@@ -108,7 +108,7 @@ namespace eisph {
 
 class LisphSolver final : public LagrangianSolver {
  public:
-  LisphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain);
+  LisphSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain);
 
 
   SolverMethod method() const override { return SolverMethod::lisph; }

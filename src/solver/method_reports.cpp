@@ -21,7 +21,7 @@ const char* pressure_level_text(bool singular) {
   return singular ? "zero mean (closed domain)" : "set by the outlet";
 }
 
-std::string courant_text(const CaseConfig& c) {
+std::string courant_text(const FlowOptions& c) {
   return fmt::format("C_t = {:g} ({})", c.time.courant,
                      c.time.courant_from_case ? "time.courant of the case" : "the method's default");
 }
@@ -48,7 +48,7 @@ json pressure_and_loss_summary(std::size_t unknowns, double setup_seconds, bool 
 }  // namespace
 
 MethodDescription EisphSolver::describe() const {
-  const auto& c = config_;
+  const auto& c = options_;
   MethodDescription d;
   d.pressure_solver = to_string(c.solver.pressure_solver);
   d.pressure_setup_seconds = poisson_.setup_seconds();
@@ -99,7 +99,7 @@ nlohmann::json EisphSolver::momentum_balance_summary() const {
   for (std::size_t a = 0; a < particles_.size(); ++a) fluid[a] = particles_.kind[a] == ParticleKind::fluid;
   const auto& V = particles_.volume;
   const FlowState& s = state_;
-  const double g_sign = config_.solver.pressure_gradient == PressureGradient::symmetric ? 1.0 : -1.0;
+  const double g_sign = options_.solver.pressure_gradient == PressureGradient::symmetric ? 1.0 : -1.0;
   const auto pair = [](double scale, ForceSum a, ForceSum b = {}) {
     return json{{"net", scale * (a.net + b.net)}, {"internal", scale * (a.internal + b.internal)}};
   };
@@ -152,16 +152,16 @@ MethodRecord LagrangianSolver::loss_record(double steps, const std::string& log_
 MethodDescription LisphSolver::describe() const {
   MethodDescription d;
   d.neighbour_note = " (rebuilt every step)";
-  d.pressure_solver = to_string(config_.solver.lisph_pressure_solver);
+  d.pressure_solver = to_string(options_.solver.lisph_pressure_solver);
   d.pressure_setup_seconds = poisson_setup_seconds();
-  d.projection = config_.solver.lisph_projection == ProjectionScheme::stabilised
+  d.projection = options_.solver.lisph_projection == ProjectionScheme::stabilised
                      ? fmt::format("stabilised increment on the moving particles, tau = {:g} x t_ref",
-                                   config_.solver.lisph_stabilisation)
+                                   options_.solver.lisph_stabilisation)
                      : std::string("nonincremental (Cummins & Rudman)");
   d.wall_pressure = "copy";
   d.pressure_level = pressure_level_text(pressure_singular());
   d.method_line = fmt::format("  method lisph (particles moving; neighbours, operators and pressure matrix rebuilt every "
-                              "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant_text(config_));
+                              "step); dt = C_t min(0.4 h/U, 0.125 h^2/nu), {}", courant_text(options_));
   d.particles_move = true;
   return d;
 }
@@ -174,7 +174,7 @@ MethodRecord LisphSolver::record(double steps) const {
 }
 
 MethodDescription WcsphSolver::describe() const {
-  const auto& c = config_;
+  const auto& c = options_;
   MethodDescription d;
   d.neighbour_note = " (rebuilt every step)";
   d.pressure_solver = to_string(c.solver.pressure_solver);
@@ -197,19 +197,19 @@ MethodDescription WcsphSolver::describe() const {
 }
 
 MethodRecord WcsphSolver::record(double steps) const {
-  const WcsphScheme scheme = config_.solver.wcsph_scheme;
+  const WcsphScheme scheme = options_.solver.wcsph_scheme;
   const double deviation = max_density_deviation(), energy = kinetic_energy(), compression = compression_energy();
   MethodRecord r = loss_record(steps, fmt::format(", max |rho/rho0 - 1| = {:.3g}, E_k = {:.6e}, E_p = {:.4e}", deviation,
                                                   energy, compression),
                                fmt::format("; max |rho/rho0 - 1| = {:.3g}", deviation));
   r.summary = pressure_and_loss_summary(pressure_unknowns(), poisson_setup_seconds(), pressure_singular(),
                                         interpolated_mirror_points(), loss_);
-  r.summary["sound_speed"] = config_.solver.sound_speed;
+  r.summary["sound_speed"] = options_.solver.sound_speed;
   r.summary["max_density_deviation"] = deviation;
   r.summary["kinetic_energy"] = energy;
   r.summary["compression_energy"] = compression;
   r.summary["wcsph_scheme"] = scheme == WcsphScheme::tvf ? "tvf" : scheme == WcsphScheme::edac ? "edac" : "classic";
-  if (config_.solver.wcsph_scheme == WcsphScheme::edac) r.summary["nu_edac"] = nu_edac_;
+  if (options_.solver.wcsph_scheme == WcsphScheme::edac) r.summary["nu_edac"] = nu_edac_;
   return r;
 }
 

@@ -18,27 +18,27 @@ constexpr double tait_gamma = 7.0;
 
 }  // namespace
 
-WcsphSolver::WcsphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain)
-    : LagrangianSolver(config, std::move(particles), std::move(in_domain), "WcsphSolver"),
-      rho0_(config.fluid.rho),
-      delta_(config.solver.delta_sph),
-      alpha_(config.solver.artificial_viscosity),
-      scheme_(config.solver.wcsph_scheme) {
-  c_ = config.solver.sound_speed > 0 ? config.solver.sound_speed : 10 * u_ref_;  // 0: not read from a file
+WcsphSolver::WcsphSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain)
+    : LagrangianSolver(options, std::move(particles), std::move(in_domain), "WcsphSolver"),
+      rho0_(options.fluid.rho),
+      delta_(options.solver.delta_sph),
+      alpha_(options.solver.artificial_viscosity),
+      scheme_(options.solver.wcsph_scheme) {
+  c_ = options.solver.sound_speed > 0 ? options.solver.sound_speed : 10 * u_ref_;  // 0: not read from a file
   tait_b_ = rho0_ * c_ * c_ / tait_gamma;
-  dt_nominal_ = dt_ = wcsph_time_step(config.time.courant, kernel_.h(), c_, u_ref_, nu_);
+  dt_nominal_ = dt_ = wcsph_time_step(options.time.courant, kernel_.h(), c_, u_ref_, nu_);
   const auto n = static_cast<Eigen::Index>(particles_.size());
   mass_ = rho0_ * Eigen::Map<const Eigen::VectorXd>(particles_.volume.data(), n);
   rho_ = Eigen::VectorXd::Constant(n, rho0_);
   if (scheme_ != WcsphScheme::classic) {
     p0_ = rho0_ * c_ * c_;
-    nu_edac_ = config.solver.edac_alpha * kernel_.h() * c_ / 8.0;
-    pb_ = config.solver.background_pressure * p0_;
+    nu_edac_ = options.solver.edac_alpha * kernel_.h() * c_ / 8.0;
+    pb_ = options.solver.background_pressure * p0_;
     // m_a = rho0 / sigma_a(t = 0): the initial distribution is at rho0 exactly.
-    const NeighbourPairs pairs = find_neighbour_pairs(particles_, config_.kernel.h_over_dx);
+    const NeighbourPairs pairs = find_neighbour_pairs(particles_, options_.kernel.h_over_dx);
     for (std::size_t a = 0; a < particles_.size(); ++a) {
       if (particles_.kind[a] != ParticleKind::fluid) continue;
-      const double h_a = smoothing_length(particles_, a, config_.kernel.h_over_dx);
+      const double h_a = smoothing_length(particles_, a, options_.kernel.h_over_dx);
       double sigma = kernel_.value(0.0) * std::pow(kernel_.h() / h_a, 2);
       for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) sigma += pairs.w[k];
       mass_[static_cast<Eigen::Index>(a)] = rho0_ / sigma;
@@ -111,8 +111,8 @@ StepResult WcsphSolver::take_step_classic() {
 
   // Rebuild at x^n: neighbour pairs and the dummies' velocity maps.
   auto start = Clock::now();
-  const NeighbourPairs pairs = find_neighbour_pairs(ps, config_.kernel.h_over_dx);
-  const BoundaryConditions boundary(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure, kernel_.h());
+  const NeighbourPairs pairs = find_neighbour_pairs(ps, options_.kernel.h_over_dx);
+  const BoundaryConditions boundary(ps, options_.solver.dummy_velocity, options_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);
   pair_count_ = pairs.size();
   interpolated_mirrors_ = boundary.interpolated_mirror_points();
@@ -135,7 +135,7 @@ StepResult WcsphSolver::take_step_classic() {
   }
   Eigen::VectorXd drho = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   Eigen::VectorXd ax = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)), ay = ax;
-  const double eta2 = std::pow(config_.kernel.eta_over_h * kernel_.h(), 2);
+  const double eta2 = std::pow(options_.kernel.eta_over_h * kernel_.h(), 2);
   const auto& pr = pairs;
   for (std::size_t a = 0; a < n; ++a) {
     const ParticleKind kind = ps.kind[a];
@@ -213,9 +213,9 @@ void WcsphSolver::evaluate_tvf(double pressure_dt) {
   Eigen::VectorXd u = gather(state_.u, active), v = gather(state_.v, active);
   const Eigen::VectorXd uh = gather(uh_, active), vh = gather(vh_, active), m = gather(mass_, active);
   auto start = Clock::now();
-  const NeighbourPairs pairs = find_neighbour_pairs(ps, config_.kernel.h_over_dx);
+  const NeighbourPairs pairs = find_neighbour_pairs(ps, options_.kernel.h_over_dx);
   if (!boundary_ || boundary_particles_ != n || ++boundary_age_ >= boundary_refresh) {
-    boundary_ = std::make_unique<BoundaryConditions>(ps, config_.solver.dummy_velocity, config_.solver.outlet_pressure,
+    boundary_ = std::make_unique<BoundaryConditions>(ps, options_.solver.dummy_velocity, options_.solver.outlet_pressure,
                                                      kernel_.h());
     boundary_age_ = 0;
     boundary_particles_ = n;
@@ -235,7 +235,7 @@ void WcsphSolver::evaluate_tvf(double pressure_dt) {
   for (std::size_t a = 0; a < n; ++a) {
     if (!is_fluid(a)) continue;
     const auto e = static_cast<Eigen::Index>(a);
-    const double h_a = smoothing_length(ps, a, config_.kernel.h_over_dx);
+    const double h_a = smoothing_length(ps, a, options_.kernel.h_over_dx);
     double sigma = kernel_.value(0.0) * std::pow(kernel_.h() / h_a, 2);
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) sigma += pairs.w[k];
     rho[e] = m[e] * sigma;

@@ -163,7 +163,7 @@ class BoundaryConditions;
 
 class WcsphSolver final : public LagrangianSolver {
  public:
-  WcsphSolver(const CaseConfig& config, ParticleSet particles, DomainTest in_domain);
+  WcsphSolver(const FlowOptions& options, ParticleSet particles, DomainTest in_domain);
   ~WcsphSolver() override;
 
 

@@ -17,9 +17,9 @@
 
 #include <unsupported/Eigen/SparseExtra>
 
+#include "app/case_particles.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "case/case_reader.hpp"
-#include "geometry/case_particles.hpp"
 #include "linalg/poisson_solver.hpp"
 #include "operators/operator_set.hpp"
 

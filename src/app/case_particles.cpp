@@ -1,4 +1,4 @@
-#include "geometry/case_particles.hpp"
+#include "app/case_particles.hpp"
 
 #include "geometry/channel.hpp"
 #include "geometry/mesh_distribution.hpp"

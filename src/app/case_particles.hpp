@@ -1,6 +1,6 @@
 // The particles of a case: the nodes of its gmsh mesh ([mesh], non-uniform),
 // else the lattice of its channel ([geometry] or [cavity]). Every solver
-// starts from these.
+// starts from these; the app makes them once.
 #pragma once
 
 #include "case/case_config.hpp"
