@@ -1,0 +1,262 @@
+#!/usr/bin/python3
+"""The duct of cases.md (case 3) in OpenFOAM's simpleFoam, at a chosen resolution.
+
+The shipped FV reference (shared/reference/fv/duct_*) gives profiles on a few
+lines at D/160.  This script makes the same duct at N cells per D, so that the
+whole FV field can be compared with eisph's, at eisph's own resolution
+(N = 20 is dx = 0.005, the shipped uniform case) or finer:
+
+    /usr/bin/python3 validation/duct_foam.py --n 20 40 80 [--out validation/out/foam_duct]
+
+Each run writes <out>/n<N>/ (the OpenFOAM case) and <out>/duct_foam_n<N>.csv
+with one row per cell: x, y (cell centre), u, v, p.  Needs Debian's `openfoam`
+(blockMesh, simpleFoam, postProcess); the tests do not.
+
+The case: three blocks in x (0-2D, 2D-4D, 4D-10D), N cells across the duct
+everywhere (so the cells are compressed over the bump, to D/(2N) at the
+throat), 2N, 2N, 6N cells along x; the bump's lower edge is a polyLine
+through 201 points of y = (a/2)(1 + cos(2 pi (x - 3D)/(2D))).  Inlet: the
+parabola u = 6 U y (D - y)/D^2 averaged over each inlet face (so the inflow
+is U D exactly); outlet: p = 0, zero normal gradient of U; walls: no slip,
+zero normal gradient of p.  simpleFoam, laminar, SIMPLEC, central (Gauss
+linear) convection, non-orthogonal correction for the bump's skewed cells,
+run until the initial residuals of U and p are below 1e-8.
+"""
+
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+D = 0.1        # duct height and the contraction's unit of length (m)
+U_MEAN = 0.3   # mean inlet velocity (m/s)
+NU = 1e-4      # kinematic viscosity: Re = U D / nu = 300
+MAX_ITER = 40000
+HERE = Path(__file__).resolve().parent
+
+
+def header(cls, obj, location):
+    return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+            f"    class {cls};\n    location \"{location}\";\n    object {obj};\n}}\n\n")
+
+
+def lower_wall(x):
+    return 0.25 * D * (1 + math.cos(2 * math.pi * (x - 3 * D) / (2 * D))) if abs(x - 3 * D) <= D else 0.0
+
+
+def block_mesh_dict(n):
+    dz = D / n
+    xs = (0.0, 2 * D, 4 * D, 10 * D)
+    verts = [(x, 0.0, z) for z in (0.0, dz) for x in xs] + [(x, D, z) for z in (0.0, dz) for x in xs]
+    # indices: bottom z=0: 0-3, bottom z=dz: 4-7, top z=0: 8-11, top z=dz: 12-15
+    b = lambda i, z: i + (4 if z else 0)
+    t = lambda i, z: 8 + i + (4 if z else 0)
+    blocks = []
+    for i, cells in ((0, 2 * n), (1, 2 * n), (2, 6 * n)):
+        blocks.append(f"    hex ({b(i,0)} {b(i+1,0)} {t(i+1,0)} {t(i,0)} {b(i,1)} {b(i+1,1)} {t(i+1,1)} {t(i,1)}) "
+                      f"({cells} {n} 1) simpleGrading (1 1 1)")
+    inner = [2 * D + 2 * D * k / 200 for k in range(1, 200)]
+    edges = []
+    for z, zc in ((0, 0.0), (1, dz)):
+        pts = " ".join(f"({x:.12g} {lower_wall(x):.12g} {zc:.12g})" for x in inner)
+        edges.append(f"    polyLine {b(1,z)} {b(2,z)} ({pts})")
+    v = "\n".join(f"    ({x:.12g} {y:.12g} {z:.12g})" for x, y, z in verts)
+    return header("dictionary", "blockMeshDict", "system") + f"""scale 1;
+vertices
+(
+{v}
+);
+blocks
+(
+{chr(10).join(blocks)}
+);
+edges
+(
+{chr(10).join(edges)}
+);
+boundary
+(
+    inlet {{ type patch; faces (({b(0,0)} {b(0,1)} {t(0,1)} {t(0,0)})); }}
+    outlet {{ type patch; faces (({b(3,0)} {t(3,0)} {t(3,1)} {b(3,1)})); }}
+    lowerWall {{ type wall; faces (({b(0,0)} {b(1,0)} {b(1,1)} {b(0,1)}) ({b(1,0)} {b(2,0)} {b(2,1)} {b(1,1)})
+                                   ({b(2,0)} {b(3,0)} {b(3,1)} {b(2,1)})); }}
+    upperWall {{ type wall; faces (({t(0,0)} {t(0,1)} {t(1,1)} {t(1,0)}) ({t(1,0)} {t(1,1)} {t(2,1)} {t(2,0)})
+                                   ({t(2,0)} {t(2,1)} {t(3,1)} {t(3,0)})); }}
+    frontAndBack {{ type empty; faces (({b(0,0)} {t(0,0)} {t(1,0)} {b(1,0)}) ({b(1,0)} {t(1,0)} {t(2,0)} {b(2,0)})
+                                       ({b(2,0)} {t(2,0)} {t(3,0)} {b(3,0)}) ({b(0,1)} {b(1,1)} {t(1,1)} {t(0,1)})
+                                       ({b(1,1)} {b(2,1)} {t(2,1)} {t(1,1)}) ({b(2,1)} {b(3,1)} {t(3,1)} {t(2,1)})); }}
+);
+mergePatchPairs ();
+"""
+
+
+def inlet_values(n):
+    """The parabola's mean over each of the n inlet faces (exact flux U D)."""
+    prim = lambda y: 6 * U_MEAN * (y * y * D / 2 - y ** 3 / 3) / D ** 2
+    h = D / n
+    return [(prim((j + 1) * h) - prim(j * h)) / h for j in range(n)]
+
+
+def fields(n):
+    inflow = " ".join(f"({u:.15g} 0 0)" for u in inlet_values(n))
+    U = header("volVectorField", "U", "0") + f"""dimensions [0 1 -1 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField
+{{
+    inlet {{ type fixedValue; value nonuniform List<vector> {n} ({inflow}); }}
+    outlet {{ type zeroGradient; }}
+    lowerWall {{ type noSlip; }}
+    upperWall {{ type noSlip; }}
+    frontAndBack {{ type empty; }}
+}}
+"""
+    p = header("volScalarField", "p", "0") + """dimensions [0 2 -2 0 0 0 0];
+internalField uniform 0;
+boundaryField
+{
+    inlet { type zeroGradient; }
+    outlet { type fixedValue; value uniform 0; }
+    lowerWall { type zeroGradient; }
+    upperWall { type zeroGradient; }
+    frontAndBack { type empty; }
+}
+"""
+    return U, p
+
+
+SCHEMES = """ddtSchemes { default steadyState; }
+gradSchemes { default Gauss linear; }
+divSchemes
+{
+    default none;
+    div(phi,U) Gauss linear;
+    div((nuEff*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+"""
+
+SOLUTION = """solvers
+{
+    p { solver GAMG; smoother GaussSeidel; tolerance 1e-10; relTol 0.05; }
+    U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-10; relTol 0.1; }
+}
+SIMPLE
+{
+    consistent yes;
+    nNonOrthogonalCorrectors 1;
+    residualControl { p 1e-8; U 1e-8; }
+}
+relaxationFactors { equations { U 0.9; } }
+"""
+
+
+def control(max_iter):
+    return f"""application simpleFoam;
+startFrom startTime; startTime 0; stopAt endTime; endTime {max_iter}; deltaT 1;
+writeControl timeStep; writeInterval {max_iter}; purgeWrite 0;
+writeFormat ascii; writePrecision 12; writeCompression off;
+timeFormat general; timePrecision 8; runTimeModifiable false;
+"""
+
+
+def write(path, text):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+
+
+def write_case(case, n):
+    if case.exists():
+        shutil.rmtree(case)
+    write(case / "system" / "blockMeshDict", block_mesh_dict(n))
+    write(case / "system" / "controlDict", header("dictionary", "controlDict", "system") + control(MAX_ITER))
+    write(case / "system" / "fvSchemes", header("dictionary", "fvSchemes", "system") + SCHEMES)
+    write(case / "system" / "fvSolution", header("dictionary", "fvSolution", "system") + SOLUTION)
+    U, p = fields(n)
+    write(case / "0" / "U", U)
+    write(case / "0" / "p", p)
+    write(case / "constant" / "transportProperties",
+          header("dictionary", "transportProperties", "constant") + f"transportModel Newtonian;\nnu {NU:g};\n")
+    write(case / "constant" / "turbulenceProperties",
+          header("dictionary", "turbulenceProperties", "constant") + "simulationType laminar;\n")
+
+
+def foam_environment():
+    """The environment OpenFOAM's tools need: Debian's openfoam finds its etc/
+    files (etc/controlDict, the -func dictionaries) through WM_PROJECT_DIR,
+    which its etc/bashrc sets to /usr/share/openfoam."""
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    if not (Path(env["WM_PROJECT_DIR"]) / "etc" / "controlDict").is_file():
+        sys.exit(f"duct_foam: no OpenFOAM etc/controlDict under WM_PROJECT_DIR={env['WM_PROJECT_DIR']}")
+    return env
+
+
+def run(case, *command):
+    log = case / f"log.{command[0]}"
+    with open(log, "w") as f:
+        r = subprocess.run(command, cwd=case, stdout=f, stderr=subprocess.STDOUT, env=foam_environment())
+    if r.returncode != 0:
+        sys.exit(f"duct_foam: {' '.join(command)} failed in {case} (see {log})")
+    return log
+
+
+def internal_field(path):
+    """The internalField list of an ascii OpenFOAM field file, as an array."""
+    text = path.read_text()
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
+    if not m:
+        raise ValueError(f"{path}: no nonuniform internalField")
+    count, start = int(m.group(2)), m.end()
+    body = text[start:text.index("\n)", start)]
+    if m.group(1) == "vector":
+        vals = np.array([[float(c) for c in t.split()] for t in re.findall(r"\(([^()]*)\)", body)])
+    else:
+        vals = np.array([float(t) for t in body.split()])
+    if len(vals) != count:
+        raise ValueError(f"{path}: {len(vals)} values, header says {count}")
+    return vals
+
+
+def solve(out, n):
+    case = out / f"n{n}"
+    write_case(case, n)
+    run(case, "blockMesh")
+    log = run(case, "simpleFoam")
+    times = sorted((d for d in case.iterdir() if d.is_dir() and re.fullmatch(r"[0-9.e+-]+", d.name) and d.name != "0"),
+                   key=lambda d: float(d.name))
+    if not times:
+        sys.exit(f"duct_foam: simpleFoam wrote no solution in {case}")
+    last = times[-1]
+    run(case, "postProcess", "-func", "writeCellCentres", "-time", last.name)
+    C, U, p = internal_field(last / "C"), internal_field(last / "U"), internal_field(last / "p")
+    iters = int(float(last.name))
+    converged = "SIMPLE solution converged" in log.read_text()
+    table = out / f"duct_foam_n{n}.csv"
+    np.savetxt(table, np.column_stack([C[:, 0], C[:, 1], U[:, 0], U[:, 1], p]), delimiter=",",
+               header="x,y,u,v,p", comments="", fmt="%.10g")
+    print(f"N = {n}: {len(p)} cells, {iters} SIMPLE iterations, {'converged' if converged else 'NOT converged'}; {table}")
+    return table
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", type=int, nargs="+", default=[20, 40, 80], help="cells per D (default 20 40 80)")
+    ap.add_argument("--out", type=Path, default=HERE / "out" / "foam_duct")
+    args = ap.parse_args(argv)
+    if shutil.which("simpleFoam") is None:
+        sys.exit("duct_foam: simpleFoam not found (Debian's openfoam package)")
+    args.out.mkdir(parents=True, exist_ok=True)
+    for n in args.n:
+        solve(args.out, n)
+
+
+if __name__ == "__main__":
+    main()
