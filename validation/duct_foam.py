@@ -9,8 +9,10 @@ whole FV field can be compared with eisph's, at eisph's own resolution
     /usr/bin/python3 validation/duct_foam.py --n 20 40 80 [--out validation/out/foam_duct]
 
 Each run writes <out>/n<N>/ (the OpenFOAM case) and <out>/duct_foam_n<N>.csv
-with one row per cell: x, y (cell centre), u, v, p.  Needs Debian's `openfoam`
-(blockMesh, simpleFoam, postProcess); the tests do not.
+with one row per cell: x, y (cell centre), u, v, p; then <out>/duct_foam.md
+compares every N with the shipped D/160 reference (the measures of duct.py:
+relative l2 of u at x = 3D, 4D, 10D; p on the mid-line at x = 0 and 4D).
+Needs Debian's `openfoam` (blockMesh, simpleFoam, postProcess); the tests do not.
 
 The case: three blocks in x (0-2D, 2D-4D, 4D-10D), N cells across the duct
 everywhere (so the cells are compressed over the bump, to D/(2N) at the
@@ -39,6 +41,8 @@ U_MEAN = 0.3   # mean inlet velocity (m/s)
 NU = 1e-4      # kinematic viscosity: Re = U D / nu = 300
 MAX_ITER = 40000
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import common  # noqa: E402
 
 
 def header(cls, obj, location):
@@ -246,16 +250,68 @@ def solve(out, n):
     return table
 
 
+def columns(table, n):
+    """The cell field as a structured grid: arrays (10 N, N) of x, y, u, p, the
+    three blocks' cells (i fastest, as blockMesh numbers them) side by side."""
+    t = np.genfromtxt(table, delimiter=",", names=True)
+    out = {}
+    for name in ("x", "y", "u", "p"):
+        a, b = 2 * n * n, 4 * n * n
+        parts = [t[name][:a].reshape(n, 2 * n), t[name][a:b].reshape(n, 2 * n), t[name][b:].reshape(n, 6 * n)]
+        out[name] = np.hstack(parts).T
+    return out
+
+
+def profile(grid, x, name):
+    """(y, value) across the duct at x: linear between the two cell columns around x."""
+    xc = grid["x"][:, 0]
+    i = int(np.clip(np.searchsorted(xc, x) - 1, 0, len(xc) - 2))
+    w = (x - xc[i]) / (xc[i + 1] - xc[i])
+    return (1 - w) * grid["y"][i] + w * grid["y"][i + 1], (1 - w) * grid[name][i] + w * grid[name][i + 1]
+
+
+def compare(out, ns):
+    """Each N against the D/160 reference: the duct.py measures, as a table."""
+    fv = common.reference_dir("fv")
+    refs = {k: common.read_csv(fv / f"duct_u_x{k}D.csv") for k in (3, 4, 10)}
+    ref_p = common.read_csv(fv / "duct_p_centerline.csv")
+    rows = []
+    for n in ns:
+        g = columns(out / f"duct_foam_n{n}.csv", n)
+        l2 = []
+        for k, ref in refs.items():
+            y, u = profile(g, k * D, "u")
+            # the wall values (u = 0) close the profile, as the reference's end points
+            yy, uu = np.concatenate([[lower_wall(k * D)], y, [D]]), np.concatenate([[0.0], u, [0.0]])
+            l2.append(common.l2_relative(yy, uu, ref["y"], ref["u"]))
+        mid = lambda x: float(np.interp(0.5 * (lower_wall(x) + D), *profile(g, x, "p")))
+        x0, x1 = g["x"][0, 0], g["x"][1, 0]
+        p0 = mid(x0) - x0 * (mid(x1) - mid(x0)) / (x1 - x0)  # extrapolated to the inlet
+        rows.append([str(n), str(10 * n * n), *(f"{e:.4f}" for e in l2), f"{p0:.4f}", f"{mid(4 * D):.4f}"])
+    rows.append(["160 (reference)", "-", "-", "-", "-", f"{ref_p['p'][0]:.4f}",
+                 f"{np.interp(4 * D, ref_p['x'], ref_p['p']):.4f}"])
+    columns_ = ["cells per D", "cells", "l2 u 3D", "l2 u 4D", "l2 u 10D", "p(0)", "p(4D)"]
+    common.write_table(out / "duct_foam", columns_, rows,
+                       title="simpleFoam on the duct of cases.md against the D/160 FV reference",
+                       notes=["l2 u: relative l2 of u(y) at the reference's points (validation/duct.py's measure).",
+                              "p(0), p(4D): the pressure on the local mid-line (y_low + D)/2 at x = 0 (extrapolated "
+                              "from the first two cell columns) and x = 4D; the outlet is p = 0."])
+    print(common.format_table(columns_, rows))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=int, nargs="+", default=[20, 40, 80], help="cells per D (default 20 40 80)")
     ap.add_argument("--out", type=Path, default=HERE / "out" / "foam_duct")
+    ap.add_argument("--compare-only", action="store_true", help="only compare the CSV files already in --out")
     args = ap.parse_args(argv)
-    if shutil.which("simpleFoam") is None:
+    if not args.compare_only and shutil.which("simpleFoam") is None:
         sys.exit("duct_foam: simpleFoam not found (Debian's openfoam package)")
     args.out.mkdir(parents=True, exist_ok=True)
-    for n in args.n:
-        solve(args.out, n)
+    if not args.compare_only:
+        for n in args.n:
+            solve(args.out, n)
+    compare(args.out, args.n)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Run every validation script in validation/, passing all options through.
 
-A validation script is any validation/*.py other than common.py, run_all.py
-and names starting with "_".  Each is run in turn with this interpreter and
-the same command-line options, e.g.
+A validation script is a validation/*.py that takes the common options of
+common.py (--run, --rerun, --out, --cases, --eisph, --set: it calls
+common.parse_arguments or common.add_common_arguments); the tools with their
+own command lines (duct_flux.py, duct_foam.py, mpi_cases.py, ...) are not run.
+Each is run in turn with this interpreter and the same command-line options, e.g.
 
     /usr/bin/python3 validation/run_all.py --run --set time.courant=0.2
 
@@ -18,9 +20,15 @@ HERE = Path(__file__).resolve().parent
 NOT_SCRIPTS = {"common.py", "run_all.py"}
 
 
+def takes_common_options(path):
+    text = path.read_text()
+    return "common.parse_arguments(" in text or "common.add_common_arguments(" in text
+
+
 def scripts():
     """The validation scripts, in name order."""
-    return sorted(p for p in HERE.glob("*.py") if p.name not in NOT_SCRIPTS and not p.name.startswith("_"))
+    return sorted(p for p in HERE.glob("*.py")
+                  if p.name not in NOT_SCRIPTS and not p.name.startswith("_") and takes_common_options(p))
 
 
 def main(argv):
