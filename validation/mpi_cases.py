@@ -20,7 +20,9 @@ duct cases' Anderson-accelerated pseudo-time steps then carry (1e-3 U after
 20 steps; the same on one rank with PETSc's solvers, so not the
 distribution). With that, the answers should agree to round-off: the case
 files' direct pressure solver (Eigen's LU) becomes MUMPS. --bound (default
-1e-8 of U and rho U^2) is what the script calls a pass.
+1e-8 of U and rho U^2) is what the script calls a pass, with equal step
+counts; with --steps 0 (each run to the case's own stop) the counts may
+differ, and both runs must stop the same way (steady, or at the end time).
 
   /usr/bin/python3 validation/mpi_cases.py [--ranks 2] [--steps 20] [--cases GLOB] [--momentum-tolerance case]
 """
@@ -87,8 +89,14 @@ for case in cases:
     rho = tomllib.loads(case.read_text()).get("fluid", {}).get("rho", 1.0)
     du = max(np.abs(a["u"] - b["u"]).max(), np.abs(a["v"] - b["v"]).max()) / u_ref
     dp = np.abs(a["p"] - b["p"]).max() / (rho * u_ref ** 2)
-    same_steps = s1["steps"] == sn["steps"]
-    ok = same_steps and du <= args.bound and dp <= args.bound and sn.get("mpi_ranks") == args.ranks
+    # K steps: both runs take exactly K. To the case's own stop (--steps 0):
+    # both must stop for the same reason (steady, or the end time), after
+    # however many steps each took (a loose Krylov stop changes the path).
+    if args.steps > 0:
+        same_stop = s1["steps"] == sn["steps"]
+    else:
+        same_stop = bool(s1.get("steady")) == bool(sn.get("steady"))
+    ok = same_stop and du <= args.bound and dp <= args.bound and sn.get("mpi_ranks") == args.ranks
     failed += not ok
     rows.append([name, f"{s1['particles']['total']:,}", f"{s1['pressure_solver']['kind']} / {sn['pressure_solver']['kind']}",
                  f"{s1['steps']} / {sn['steps']}", f"{du:.1e}", f"{dp:.1e}", "pass" if ok else "FAIL"])
