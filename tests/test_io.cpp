@@ -238,6 +238,28 @@ TEST(ProgressReporter, LogLineHasStepTimeAndResiduals) {
   std::fclose(bar);
 }
 
+// A run restarted from a checkpoint at t = 30 s towards t = 72 s: the time
+// left is estimated from this run's progress (t - 30) / (72 - 30), not t / 72,
+// which would call a run that has just started 42 % done.
+TEST(ProgressReporter, RestartedRunCountsFromItsStart) {
+  ProgressReporter reporter(nullptr, nullptr);
+  StepReport report;
+  report.dt = 0.01;
+  report.end_time = 72;
+  report.time = 30.01;  // the first step after the restart
+  EXPECT_NEAR(reporter.fraction_done(report), 0.01 / 42, 1e-12);
+  report.time = 30 + 0.25 * 42;
+  EXPECT_NEAR(reporter.fraction_done(report), 0.25, 1e-12);
+  report.time = 72;
+  EXPECT_DOUBLE_EQ(reporter.fraction_done(report), 1.0);
+  // A fresh run from t = 0: simulated time over end time.
+  ProgressReporter fresh(nullptr, nullptr);
+  report.time = 0.01;
+  EXPECT_NEAR(fresh.fraction_done(report), 0.01 / 72, 1e-12);
+  report.time = 36;
+  EXPECT_NEAR(fresh.fraction_done(report), 0.5, 1e-12);
+}
+
 TEST(ProgressReporter, DirectSolveWithoutTolerance) {
   char* buffer = nullptr;
   std::size_t size = 0;

@@ -42,8 +42,10 @@ double ProgressReporter::elapsed_seconds() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
-double ProgressReporter::progress(const StepReport& report) {
-  double fraction = report.end_time > 0 ? std::clamp(report.time / report.end_time, 0.0, 1.0) : 0.0;
+double ProgressReporter::fraction_done(const StepReport& report) {
+  if (start_time_ < 0) start_time_ = std::max(0.0, report.time - report.dt);
+  const double span_t = report.end_time - start_time_;
+  double fraction = span_t > 0 ? std::clamp((report.time - start_time_) / span_t, 0.0, 1.0) : 0.0;
   const double residual = report.steady_residual;
   if (report.steady_tolerance > 0 && residual > 0 && std::isfinite(residual)) {
     if (first_residual_ <= 0) first_residual_ = residual;
@@ -69,7 +71,7 @@ void ProgressReporter::log_line(const StepReport& report) {
     line += fmt::format("   u: {} iterations, residual {:.1e}", report.momentum_iterations, report.momentum_residual);
   const double elapsed = elapsed_seconds();
   line += fmt::format("   elapsed {}", format_duration(elapsed));
-  if (const double f = progress(report); f > 0)
+  if (const double f = fraction_done(report); f > 0)
     line += fmt::format(", about {} left", format_duration(elapsed * (1 - f) / f));
   if (!report.monitor.empty()) line += "\n  " + report.monitor;
   fmt::print(log_, "{}\n", line);
@@ -83,7 +85,7 @@ void ProgressReporter::update_bar(const StepReport& report) {
   last_bar_ = now;
 
   constexpr int width = 30;
-  const double f = progress(report);
+  const double f = fraction_done(report);
   const int filled = std::clamp(static_cast<int>(f * width), 0, width);
   const double elapsed = elapsed_seconds();
   const std::string eta = f > 0 ? format_duration(elapsed * (1 - f) / f) : std::string("?");

@@ -24,7 +24,9 @@ struct StepReport {
 //   Step 1200  t = 3.6000e+00  dt = 3.0000e-03  steady residual = 1.234e-03 (tol 1e-05)
 //     p: 12 iterations, residual 3.1e-11   elapsed 12.3 s, about 45 s left
 // The estimate of the time left takes the larger of the two progress measures
-// (simulated time / end time, and log10 of the steady residual between its first value and the tolerance).
+// of this run (simulated time from where the run started, at its first
+// report, to the end time: a restarted run counts from its checkpoint's time;
+// and log10 of the steady residual between its first value and the tolerance).
 // When `bar` is a terminal (isatty), update_bar() redraws one line in place
 // with \r (a bar, percent, step, residual, ETA) at most 10 times a second; log
 // lines clear the bar first so the two never garble each other. With no
@@ -37,6 +39,8 @@ class ProgressReporter {
   void message(const std::string& text);  // a plain line (clears the bar first)
   void finish();                          // clears the bar line
   double elapsed_seconds() const;
+  // The fraction of this run done at `report`, in [0, 1] (the larger of the two measures above).
+  double fraction_done(const StepReport& report);
 
  private:
   std::FILE* log_;
@@ -45,7 +49,7 @@ class ProgressReporter {
   bool bar_shown_ = false;
   std::chrono::steady_clock::time_point start_, last_bar_;
   double first_residual_ = -1;
-  double progress(const StepReport& report);
+  double start_time_ = -1;  // simulated time at the run's start (< 0 until the first report)
 };
 
 }  // namespace eisph
