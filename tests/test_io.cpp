@@ -246,16 +246,14 @@ TEST(ProgressReporter, RestartedRunCountsFromItsStart) {
   StepReport report;
   report.dt = 0.01;
   report.end_time = 72;
-  report.time = 30.01;  // the first step after the restart
-  EXPECT_NEAR(reporter.fraction_done(report), 0.01 / 42, 1e-12);
-  report.time = 30 + 0.25 * 42;
+  report.start_time = 30;
+  report.time = 30 + 0.25 * 42;  // the first report may come many steps in (log_every)
   EXPECT_NEAR(reporter.fraction_done(report), 0.25, 1e-12);
   report.time = 72;
   EXPECT_DOUBLE_EQ(reporter.fraction_done(report), 1.0);
   // A fresh run from t = 0: simulated time over end time.
   ProgressReporter fresh(nullptr, nullptr);
-  report.time = 0.01;
-  EXPECT_NEAR(fresh.fraction_done(report), 0.01 / 72, 1e-12);
+  report.start_time = 0;
   report.time = 36;
   EXPECT_NEAR(fresh.fraction_done(report), 0.5, 1e-12);
 }

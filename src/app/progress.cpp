@@ -43,9 +43,8 @@ double ProgressReporter::elapsed_seconds() const {
 }
 
 double ProgressReporter::fraction_done(const StepReport& report) {
-  if (start_time_ < 0) start_time_ = std::max(0.0, report.time - report.dt);
-  const double span_t = report.end_time - start_time_;
-  double fraction = span_t > 0 ? std::clamp((report.time - start_time_) / span_t, 0.0, 1.0) : 0.0;
+  const double span_t = report.end_time - report.start_time;
+  double fraction = span_t > 0 ? std::clamp((report.time - report.start_time) / span_t, 0.0, 1.0) : 0.0;
   const double residual = report.steady_residual;
   if (report.steady_tolerance > 0 && residual > 0 && std::isfinite(residual)) {
     if (first_residual_ <= 0) first_residual_ = residual;

@@ -11,6 +11,7 @@ namespace eisph {
 struct StepReport {
   long step = 0;
   double time = 0, dt = 0, end_time = 0;
+  double start_time = 0;           // simulated time at this run's start (a restart: the checkpoint's)
   double steady_residual = 0;      // max|u^{n+1}-u^n| L/(dt U^2)
   double steady_tolerance = 0;     // 0: no steady stop
   int pressure_iterations = 0;     // 0 for a direct solve
@@ -24,8 +25,8 @@ struct StepReport {
 //   Step 1200  t = 3.6000e+00  dt = 3.0000e-03  steady residual = 1.234e-03 (tol 1e-05)
 //     p: 12 iterations, residual 3.1e-11   elapsed 12.3 s, about 45 s left
 // The estimate of the time left takes the larger of the two progress measures
-// of this run (simulated time from where the run started, at its first
-// report, to the end time: a restarted run counts from its checkpoint's time;
+// of this run (simulated time from start_time to end_time: a restarted run
+// counts from its checkpoint's time;
 // and log10 of the steady residual between its first value and the tolerance).
 // When `bar` is a terminal (isatty), update_bar() redraws one line in place
 // with \r (a bar, percent, step, residual, ETA) at most 10 times a second; log
@@ -49,7 +50,6 @@ class ProgressReporter {
   bool bar_shown_ = false;
   std::chrono::steady_clock::time_point start_, last_bar_;
   double first_residual_ = -1;
-  double start_time_ = -1;  // simulated time at the run's start (< 0 until the first report)
 };
 
 }  // namespace eisph

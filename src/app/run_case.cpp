@@ -288,6 +288,7 @@ class CaseRun {
     int status = run_ok;
     StepReport report;
     report.end_time = c.time.end;
+    report.start_time = solver_.state().time;  // a restart's progress counts from its checkpoint
     report.steady_tolerance = c.time.steady_tolerance;
     if (restart_step_ < 0) monitor(solver_.state(), report);  // the t = 0 row
     // Transient: until the end time, each step landing on the next output
