@@ -1,8 +1,7 @@
 // The flow solver of a case in one call: make_flow_solver on the case's
-// particles (make_case_particles), its options (flow_options_from) and, for
-// the Lagrangian methods, the fluid region of its [geometry] or [cavity]. For
-// the tests and benchmarks; the run (app/run_case.cpp) makes the particles
-// and the domain itself.
+// particles and, for the Lagrangian methods, its fluid region
+// (make_case_domain), with its options (flow_options_from). For the tests and
+// benchmarks; the run (app/run_case.cpp) keeps the domain for its outputs.
 #pragma once
 
 #include <memory>

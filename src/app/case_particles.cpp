@@ -1,12 +1,33 @@
 #include "app/case_particles.hpp"
 
+#include <utility>
+
 #include "geometry/channel.hpp"
+#include "geometry/fluid_region.hpp"
 #include "geometry/mesh_distribution.hpp"
 
 namespace eisph {
 
-ParticleSet make_case_particles(const CaseConfig& config) {
-  return config.mesh.given() ? make_mesh_distribution(config.mesh).particles : make_channel(config.geometry);
+CaseDomain make_case_domain(const CaseConfig& config) {
+  CaseDomain d;
+  if (config.mesh.given()) {
+    MeshDistribution distribution = make_mesh_distribution(config.mesh);
+    d.mesh = std::move(distribution.domain);
+    d.particles = std::move(distribution.particles);
+    d.is_mesh = true;
+    const double tolerance = 1e-9 * d.particles.dx;
+    d.in_fluid = [mesh = d.mesh, tolerance](double x, double y) { return mesh.in_fluid(x, y, tolerance); };
+    for (const auto& body : distribution.bodies) d.bodies.push_back(body.name);
+  } else {
+    const ChannelGeometry& g = config.geometry;
+    d.particles = make_channel(g);
+    const double tolerance = 1e-9 * g.dx;
+    d.in_fluid = [g, tolerance](double x, double y) { return in_fluid(g, x, y, tolerance); };
+    for (const auto& body : g.bodies) d.bodies.push_back(body.name);
+  }
+  return d;
 }
+
+ParticleSet make_case_particles(const CaseConfig& config) { return make_case_domain(config).particles; }
 
 }  // namespace eisph

@@ -21,11 +21,10 @@
 #include "analysis/periodic_signal.hpp"
 #include "analysis/windowed_steadiness.hpp"
 #include "app/case_flow_options.hpp"
+#include "app/case_particles.hpp"
 #include "app/progress.hpp"
 #include "case/run_size.hpp"
 #include "geometry/channel.hpp"
-#include "geometry/fluid_region.hpp"
-#include "geometry/mesh_distribution.hpp"
 #include "io/checkpoint.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_output.hpp"
@@ -126,17 +125,6 @@ auto on_writing_rank(bool writes, Write&& write) -> decltype(write()) {
   }
 }
 
-// The case's particles, made once here for the solver, where the fluid is
-// and which groups are bodies: from [geometry] (or [cavity]), or from the
-// mesh of a [mesh] case.
-struct Domain {
-  ParticleSet particles;  // moved into the solver
-  std::function<bool(double, double)> in_fluid;  // points on the boundary count as in
-  std::vector<std::string> bodies;
-  MeshDomain mesh;
-  bool is_mesh = false;
-};
-
 // The run's size, printed before the particles and operators are built: the
 // estimate of a [cavity] or [geometry] case (the case reader has refused one
 // that cannot run), the count of a [mesh] case's particles, refused here if
@@ -158,37 +146,26 @@ void announce_run_size(const CaseConfig& config, const ParticleSet* mesh_particl
   std::fflush(stdout);
 }
 
-Domain make_domain(const CaseConfig& config) {
-  Domain d;
-  if (config.mesh.given()) {
-    MeshDistribution distribution = make_mesh_distribution(config.mesh);
-    announce_run_size(config, &distribution.particles);
-    d.mesh = std::move(distribution.domain);
-    d.particles = std::move(distribution.particles);
-    d.is_mesh = true;
-    const double tolerance = 1e-9 * d.particles.dx;
-    d.in_fluid = [mesh = d.mesh, tolerance](double x, double y) { return mesh.in_fluid(x, y, tolerance); };
-    for (const auto& body : distribution.bodies) d.bodies.push_back(body.name);
-    // A mesh case's profile lines are checked here, once the domain is known
-    // and before any output is written (the reader checks those of
-    // [geometry] and [cavity] cases).
+// The case's domain (app/case_particles.hpp), with the run's size announced
+// and, for a [mesh] case, its profile lines checked against the mesh's fluid
+// region, once that is known and before any output is written (the reader
+// checks those of [geometry] and [cavity] cases).
+CaseDomain make_domain(const CaseConfig& config) {
+  if (!config.mesh.given()) announce_run_size(config, nullptr);
+  CaseDomain d = make_case_domain(config);
+  if (d.is_mesh) {
+    announce_run_size(config, &d.particles);
     const auto& lines = config.output.lines;
     for (std::size_t k = 0; k < lines.size(); ++k)
       for (const auto& [leaf, p] : {std::pair{"from", lines[k].from}, std::pair{"to", lines[k].to}})
         if (!d.in_fluid(p[0], p[1]))
           throw GeometryError(fmt::format("{}: output.line[{}].{}: the point ({:.6g}, {:.6g}) is outside the domain of "
                                           "the mesh {}", config.file.string(), k + 1, leaf, p[0], p[1], config.mesh.file));
-  } else {
-    announce_run_size(config, nullptr);
-    const ChannelGeometry& g = config.geometry;
-    d.particles = make_channel(g);
-    d.in_fluid = [&g](double x, double y) { return in_fluid(g, x, y, 1e-9 * g.dx); };
-    for (const auto& body : g.bodies) d.bodies.push_back(body.name);
   }
   return d;
 }
 
-LineProbe make_line(const FlowSolver& solver, bool particles_move, const Domain& domain, const ProfileLine& line) {
+LineProbe make_line(const FlowSolver& solver, bool particles_move, const CaseDomain& domain, const ProfileLine& line) {
   LineProbe probe{line.name, {}, {}, {}, {}, {}, particles_move};
   std::vector<SamplePoint>& inside = probe.inside;
   for (int k = 0; k < line.points; ++k) {
@@ -777,7 +754,7 @@ class CaseRun {
   const CaseConfig& config_;
   fs::path out_;
   bool writes_;    // this rank writes the outputs (rank 0; app/parallel_run.hpp)
-  Domain domain_;  // before the solver: a Lagrangian solver's loss test uses it
+  CaseDomain domain_;  // before the solver: a Lagrangian solver's loss test uses it
   std::unique_ptr<FlowSolver> solver_ptr_;
   FlowSolver& solver_;
   MethodDescription method_;   // what the run loop may do with the method (its banner is described afresh in run())
