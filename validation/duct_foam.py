@@ -26,7 +26,6 @@ run until the initial residuals of U and p are below 1e-8.
 """
 
 import argparse
-import math
 import os
 import re
 import shutil
@@ -36,22 +35,18 @@ from pathlib import Path
 
 import numpy as np
 
-D = 0.1        # duct height and the contraction's unit of length (m)
 U_MEAN = 0.3   # mean inlet velocity (m/s)
 NU = 1e-4      # kinematic viscosity: Re = U D / nu = 300
 MAX_ITER = 40000
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import common  # noqa: E402
+from duct import D, lower_wall  # noqa: E402  (the duct's height and its lower wall, as duct.py compares them)
 
 
 def header(cls, obj, location):
     return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
             f"    class {cls};\n    location \"{location}\";\n    object {obj};\n}}\n\n")
-
-
-def lower_wall(x):
-    return 0.25 * D * (1 + math.cos(2 * math.pi * (x - 3 * D) / (2 * D))) if abs(x - 3 * D) <= D else 0.0
 
 
 def block_mesh_dict(n):
@@ -68,7 +63,7 @@ def block_mesh_dict(n):
     inner = [2 * D + 2 * D * k / 200 for k in range(1, 200)]
     edges = []
     for z, zc in ((0, 0.0), (1, dz)):
-        pts = " ".join(f"({x:.12g} {lower_wall(x):.12g} {zc:.12g})" for x in inner)
+        pts = " ".join(f"({x:.12g} {float(lower_wall(x)):.12g} {zc:.12g})" for x in inner)
         edges.append(f"    polyLine {b(1,z)} {b(2,z)} ({pts})")
     v = "\n".join(f"    ({x:.12g} {y:.12g} {z:.12g})" for x, y, z in verts)
     return header("dictionary", "blockMeshDict", "system") + f"""scale 1;
