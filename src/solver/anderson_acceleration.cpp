@@ -6,9 +6,12 @@
 
 namespace eisph {
 
-AndersonAcceleration::AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights)
-    : depth_(depth), beta_(beta), weights_(std::move(weights)) {
+AndersonAcceleration::AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights, RowSplit split)
+    : depth_(depth), beta_(beta), split_(split.rows() == weights.size() ? split : RowSplit::whole(weights.size())) {
   if (depth_ < 1 || !(beta_ > 0 && beta_ <= 1)) throw std::invalid_argument("Anderson acceleration: depth >= 1, beta in (0, 1]");
+  if (split.rows() != 0 && split.rows() != weights.size())
+    throw std::invalid_argument("Anderson acceleration: the split must have one row per unknown");
+  weights_ = weights.segment(split_.first(), split_.size());
 }
 
 void AndersonAcceleration::restart() {
@@ -26,29 +29,37 @@ void AndersonAcceleration::drop_oldest() {
 }
 
 Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
-  Eigen::VectorXd f = g - x;
+  if (x.size() != split_.rows() || g.size() != split_.rows())
+    throw std::invalid_argument("Anderson acceleration: the iterate's size does not match the weights");
+  const Eigen::Index first = split_.first(), count = split_.size();
+  const auto x_block = x.segment(first, count);
+  Eigen::VectorXd f = g.segment(first, count) - x_block;
   if (have_last_) {
-    dx_.push_back(x - x_last_);
+    dx_.push_back(x_block - x_last_);
     df_.push_back(f - f_last_);
     if (static_cast<int>(df_.size()) > depth_) drop_oldest();
     // The Gram matrix gains a row and column for the new df.
     const auto m = static_cast<Eigen::Index>(df_.size());
+    Eigen::VectorXd column(m);
+    for (Eigen::Index i = 0; i < m; ++i) column[i] = dot(df_[static_cast<std::size_t>(i)], df_.back());
+    split_.sum(column);
     Eigen::MatrixXd gram(m, m);
     if (m > 1) gram.topLeftCorner(m - 1, m - 1) = gram_;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      gram(i, m - 1) = dot(df_[static_cast<std::size_t>(i)], df_.back());
-      gram(m - 1, i) = gram(i, m - 1);
-    }
+    gram.col(m - 1) = column;
+    gram.row(m - 1) = column.transpose();
     gram_ = std::move(gram);
   }
-  x_last_ = x;
+  x_last_ = x_block;
   f_last_ = f;
   have_last_ = true;
-  Eigen::VectorXd next = x + beta_ * f;
+  Eigen::VectorXd next(x.size());
+  auto next_block = next.segment(first, count);
+  next_block = x_block + beta_ * f;
   while (!df_.empty()) {
     const auto m = static_cast<Eigen::Index>(df_.size());
     Eigen::VectorXd rhs(m);
     for (Eigen::Index i = 0; i < m; ++i) rhs[i] = dot(df_[static_cast<std::size_t>(i)], f);
+    split_.sum(rhs);
     const double scale = gram_.diagonal().maxCoeff();
     Eigen::MatrixXd regularised = gram_;
     regularised.diagonal().array() += 1e-12 * scale;
@@ -61,9 +72,10 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
     }
     const Eigen::VectorXd gamma = ldlt.solve(rhs);
     for (Eigen::Index i = 0; i < m; ++i)
-      next -= gamma[i] * (dx_[static_cast<std::size_t>(i)] + beta_ * df_[static_cast<std::size_t>(i)]);
+      next_block -= gamma[i] * (dx_[static_cast<std::size_t>(i)] + beta_ * df_[static_cast<std::size_t>(i)]);
     break;
   }
+  split_.gather(next);
   return next;
 }
 

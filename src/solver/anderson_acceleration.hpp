@@ -10,18 +10,28 @@
 // with a relative regularisation; the oldest pair is dropped when the matrix
 // is too ill-conditioned. W: a weight per unknown (the scaling of velocities
 // and pressures), given once.
+//
+// On several MPI ranks (the split of linalg/row_split.hpp) each rank keeps
+// the history of its block of the unknowns only: the dot products are summed
+// over the ranks (one reduction of m values for the Gram matrix's new column,
+// one for the right-hand side), each rank updates its block of the next
+// iterate, and the blocks are gathered, so every rank returns the same whole
+// vector.
 #pragma once
 
 #include <deque>
 
 #include <Eigen/Core>
 
+#include "linalg/row_split.hpp"
+
 namespace eisph {
 
 class AndersonAcceleration {
  public:
-  // depth m >= 1; beta in (0, 1]; weights: one per unknown (> 0).
-  AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights);
+  // depth m >= 1; beta in (0, 1]; weights: one per unknown (> 0), whole;
+  // split: of the unknowns over the ranks (default: all of them here).
+  AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights, RowSplit split = {});
 
   // The next iterate from x_k and g(x_k).
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& g);
@@ -35,7 +45,8 @@ class AndersonAcceleration {
 
   int depth_;
   double beta_;
-  Eigen::VectorXd weights_;
+  RowSplit split_;
+  Eigen::VectorXd weights_;               // this rank's block, as every vector below
   std::deque<Eigen::VectorXd> dx_, df_;
   Eigen::MatrixXd gram_;  // dF^T W dF, in the order of df_
   Eigen::VectorXd x_last_, f_last_;

@@ -55,6 +55,7 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
                 options.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver)),
       cfl_step_(particles_, options.reference.velocity, cfl_options(options)),
+      particle_split_(static_cast<Eigen::Index>(particles_.size())),
       u_ref_(options.reference.velocity),
       l_ref_(options.reference.length),
       rho_(options.fluid.rho),
@@ -119,7 +120,8 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
     Eigen::VectorXd weights(2 * m + q);
     weights.head(2 * m).setConstant(1.0 / (u_ref_ * u_ref_));
     weights.tail(q).setConstant(1.0 / std::pow(rho_ * u_ref_ * u_ref_, 2));
-    anderson_ = std::make_unique<AndersonAcceleration>(options.time.anderson_depth, 1.0, std::move(weights));
+    anderson_ = std::make_unique<AndersonAcceleration>(options.time.anderson_depth, 1.0, std::move(weights),
+                                                       RowSplit(2 * m + q));
   }
   dt_ = next_time_step();
   set_pressure_time(dt_);
@@ -190,8 +192,17 @@ void EisphSolver::update_body_force(double t) {
 void EisphSolver::explicit_predictor() {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  u_star_ = u + dt_ * (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u));
-  v_star_ = v + dt_ * (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v));
+  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
+  const auto rows = [&](const SparseMatrix& A) { return A.middleRows(first, count); };
+  const Eigen::VectorXd uu = u.cwiseProduct(u), uv = u.cwiseProduct(v), vv = v.cwiseProduct(v);
+  u_star_.resize(u.size());
+  v_star_.resize(v.size());
+  u_star_.segment(first, count) = u.segment(first, count) + dt_ * (nu_ * (rows(laplacian_) * u) - rows(divergence_.x) * uu -
+                                                                   rows(divergence_.y) * uv);
+  v_star_.segment(first, count) = v.segment(first, count) + dt_ * (nu_ * (rows(laplacian_) * v) - rows(divergence_.x) * uv -
+                                                                   rows(divergence_.y) * vv);
+  particle_split_.gather(u_star_);
+  particle_split_.gather(v_star_);
   update_body_force(state_.time);  // F at t^n
   if (!body_force_.is_zero()) {
     u_star_ += dt_ * force_x_;
@@ -246,6 +257,23 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
   return stats;
 }
 
+// y = A x, and y = A x + B z: this rank's rows of the particles, then gathered
+// whole on every rank (on one rank, the product itself).
+void EisphSolver::multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
+  y.resize(A.rows());
+  y.segment(first, count).noalias() = A.middleRows(first, count) * x;
+  particle_split_.gather(y);
+}
+
+void EisphSolver::multiply(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
+                           const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
+  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
+  y.resize(A.rows());
+  y.segment(first, count) = A.middleRows(first, count) * x + B.middleRows(first, count) * z;
+  particle_split_.gather(y);
+}
+
 double EisphSolver::steady_equation_residual() const {
   Eigen::VectorXd fx_now, fy_now;  // F at the state's time (a force that depends on t)
   if (body_force_.depends_on_time() && state_.time != force_time_)
@@ -254,11 +282,17 @@ double EisphSolver::steady_equation_residual() const {
   const Eigen::VectorXd& force_y = fy_now.size() ? fy_now : force_y_;
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  const Eigen::ArrayXd ru = (nu_ * (laplacian_ * u) - divergence_.x * u.cwiseProduct(u) - divergence_.y * v.cwiseProduct(u) -
-                             (gradient_.x * state_.p) / rho_ + force_x).array();
-  const Eigen::ArrayXd rv = (nu_ * (laplacian_ * v) - divergence_.x * u.cwiseProduct(v) - divergence_.y * v.cwiseProduct(v) -
-                             (gradient_.y * state_.p) / rho_ + force_y).array();
-  return ((ru.square() + rv.square()).sqrt() * momentum_mask_.array()).maxCoeff() * l_ref_ / (u_ref_ * u_ref_);
+  // This rank's rows of the particles, then the maximum over the ranks.
+  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
+  if (count == 0) return particle_split_.max(0.0) * l_ref_ / (u_ref_ * u_ref_);
+  const auto rows = [&](const SparseMatrix& A) { return A.middleRows(first, count); };
+  const Eigen::VectorXd uu = u.cwiseProduct(u), uv = u.cwiseProduct(v), vv = v.cwiseProduct(v);
+  const Eigen::ArrayXd ru = (nu_ * (rows(laplacian_) * u) - rows(divergence_.x) * uu - rows(divergence_.y) * uv -
+                             (rows(gradient_.x) * state_.p) / rho_ + force_x.segment(first, count)).array();
+  const Eigen::ArrayXd rv = (nu_ * (rows(laplacian_) * v) - rows(divergence_.x) * uv - rows(divergence_.y) * vv -
+                             (rows(gradient_.y) * state_.p) / rho_ + force_y.segment(first, count)).array();
+  const double local = ((ru.square() + rv.square()).sqrt() * momentum_mask_.segment(first, count).array()).maxCoeff();
+  return particle_split_.max(local) * l_ref_ / (u_ref_ * u_ref_);
 }
 
 // Steady mode's unknowns: u and v on the momentum particles, p on the
@@ -341,8 +375,8 @@ StepResult EisphSolver::take_step(double max_dt) {
   // 1. Predictor.
   auto start = Clock::now();
   if (stabilised) {
-    grad_px_ = gradient_.x * state_.p;
-    grad_py_ = gradient_.y * state_.p;
+    multiply(gradient_.x, state_.p, grad_px_);
+    multiply(gradient_.y, state_.p, grad_py_);
   }
   double dt_p = dt_;
   if (momentum_) {
@@ -358,7 +392,8 @@ StepResult EisphSolver::take_step(double max_dt) {
   //    paper       q = p^{n+1}:        A q = rho/dt_p D u* - S L p_fixed
   //    stabilised  q = p^{n+1} - p^n:  see add_stabilised_source()
   start = Clock::now();
-  rhs_ = (rho_ / dt_p) * (boundary_.unknown_rows() * (divergence_.x * u_star_ + divergence_.y * v_star_));
+  multiply(divergence_.x, u_star_, divergence_.y, v_star_, div_star_);
+  rhs_ = (rho_ / dt_p) * (boundary_.unknown_rows() * div_star_);
   if (stabilised) add_stabilised_source(rhs_, dt_p);
   else rhs_ -= fixed_source_;
   times_.poisson_rhs += seconds_since(start);
@@ -375,8 +410,10 @@ StepResult EisphSolver::take_step(double max_dt) {
   //    dummies take it from the particles they depend on).
   start = Clock::now();
   q_all_ = boundary_.pressure_prolongation() * q_;
-  Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * (gradient_.x * q_all_);
-  Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * (gradient_.y * q_all_);
+  multiply(gradient_.x, q_all_, grad_qx_);
+  multiply(gradient_.y, q_all_, grad_qy_);
+  Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * grad_qx_;
+  Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * grad_qy_;
   boundary_.apply_velocity(u_new, v_new);
   if (momentum_ && !steady_mode && options_.time.scheme == TimeScheme::bdf2) {
     u_prev_ = u;
@@ -421,9 +458,11 @@ StepResult EisphSolver::take_step(double max_dt) {
 // omega = min(1, dt_p/tau) under-relaxes when dt_p < tau (the increment is
 // unstable for tau > 2 dt_p without it).
 void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs, double dt_p) {
-  const Eigen::VectorXd lp = boundary_.unknown_rows() * (laplacian_ * state_.p);  // L p^n (dummies hold P q)
-  boundary_.apply_homogeneous(grad_px_, grad_py_);                                // B G p^n
-  const Eigen::VectorXd dgp = boundary_.unknown_rows() * (divergence_.x * grad_px_ + divergence_.y * grad_py_);
+  multiply(laplacian_, state_.p, work_);
+  const Eigen::VectorXd lp = boundary_.unknown_rows() * work_;  // L p^n (dummies hold P q)
+  boundary_.apply_homogeneous(grad_px_, grad_py_);              // B G p^n
+  multiply(divergence_.x, grad_px_, divergence_.y, grad_py_, work_);
+  const Eigen::VectorXd dgp = boundary_.unknown_rows() * work_;
   rhs -= (tau_ / dt_p) * (lp - dgp);
   rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));
 }

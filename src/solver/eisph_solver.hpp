@@ -28,6 +28,15 @@
 //   max over fluid and outlet particles of |nu L u - div(u u) - 1/rho G p + F| L/U^2,
 // what du/dt tends to; the run is steady when it and the pressure change of
 // the step (|q|/dt_p L/(rho U^3)) are both below time.steady_tolerance.
+//
+// On several MPI ranks (app/parallel_run.hpp) every rank holds the whole
+// state and steps it, and the work is shared out by blocks of rows
+// (linalg/row_split.hpp): each rank computes its block of the particles' rows
+// of every operator product of the step (G p, the predictor, D u*, the
+// stabilised source, G q, the residual) and the blocks are gathered; the
+// momentum and pressure solves are PETSc's, distributed the same way; the
+// Anderson history is kept by blocks. So each rank ends every step with the
+// same whole state.
 #pragma once
 
 #include <chrono>
@@ -40,6 +49,7 @@
 #include "boundary/boundary_conditions.hpp"
 #include "kernel/quartic_kernel.hpp"
 #include "linalg/poisson_solver.hpp"
+#include "linalg/row_split.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/operator_set.hpp"
 #include "operators/sph_operators.hpp"
@@ -97,6 +107,9 @@ class EisphSolver final : public FlowSolver {
   void explicit_predictor();
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
+  void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B, const Eigen::VectorXd& z,
+                Eigen::VectorXd& y) const;
   void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
   void set_body_spin(double time);
   Eigen::VectorXd pack_state() const;
@@ -118,6 +131,7 @@ class EisphSolver final : public FlowSolver {
   std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"
   std::unique_ptr<AndersonAcceleration> anderson_;     // steady mode
   ConvectiveTimeStep cfl_step_;                        // time.step = "cfl"
+  RowSplit particle_split_;                            // this rank's block of the particles (several MPI ranks)
   // Spinning bodies (geometry.body[k].angular_velocity): their wall
   // particles, offsets from the centre, translation and omega(t); at each
   // step the wall particles hold the surface velocity at the new time level.
@@ -153,7 +167,7 @@ class EisphSolver final : public FlowSolver {
   PhaseTimes times_;
   double setup_seconds_ = 0;
   // work vectors, reused every step
-  Eigen::VectorXd u_star_, v_star_, rhs_, q_, q_all_, grad_px_, grad_py_;
+  Eigen::VectorXd u_star_, v_star_, rhs_, q_, q_all_, grad_px_, grad_py_, grad_qx_, grad_qy_, div_star_, work_;
 };
 
 }  // namespace eisph

@@ -1,6 +1,7 @@
 #include "solver/implicit_momentum.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/IterativeLinearSolvers>
@@ -50,6 +51,8 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
       boundary_(boundary),
       options_(options),
       momentum_(boundary.momentum_particles()),
+      split_(options.kind == MomentumSolver::petsc ? RowSplit(static_cast<Eigen::Index>(momentum_.size()))
+                                                    : RowSplit::whole(static_cast<Eigen::Index>(momentum_.size()))),
       K_(laplacian),
       krylov_(std::make_unique<Krylov>()) {
   if (!laplacian.isCompressed() || !divergence.x.isCompressed() || !divergence.y.isCompressed() ||
@@ -102,20 +105,26 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
 
 ImplicitMomentum::~ImplicitMomentum() = default;
 
+// K's rows at this rank's unknowns, then A's rows of this rank (A.values =
+// T K.values, row block by row block: T's rows are A's values in order).
 void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
   const double* l = laplacian_.valuePtr();
   const double* dx = divergence_.x.valuePtr();
   const double* dy = divergence_.y.valuePtr();
   double* k = K_.valuePtr();
-  const auto nnz = static_cast<std::size_t>(K_.nonZeros());
-  for (std::size_t e = 0; e < nnz; ++e) {
-    const int b = K_column_[e];
-    k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
+  const int* outer = K_.outerIndexPtr();
+  for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    for (int e = outer[a]; e < outer[a + 1]; ++e) {
+      const int b = K_column_[static_cast<std::size_t>(e)];
+      k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
+    }
+    k[K_diagonal_[static_cast<std::size_t>(a)]] += diagonal;
   }
-  for (const Eigen::Index d : K_diagonal_)
-    if (d >= 0) k[d] += diagonal;
-  Eigen::Map<Eigen::VectorXd>(A_.valuePtr(), A_.nonZeros()) =
-      T_ * Eigen::Map<const Eigen::VectorXd>(K_.valuePtr(), K_.nonZeros());
+  const Eigen::Index begin = A_.outerIndexPtr()[split_.first()];
+  const Eigen::Index count = A_.outerIndexPtr()[split_.end()] - begin;
+  Eigen::Map<Eigen::VectorXd>(A_.valuePtr() + begin, count) =
+      T_.middleRows(begin, count) * Eigen::Map<const Eigen::VectorXd>(K_.valuePtr(), K_.nonZeros());
   if (options_.kind == MomentumSolver::petsc) {
     if (krylov_->petsc) {
       krylov_->petsc_matrix->set_values(A_);  // the next solve rebuilds the preconditioner
@@ -130,36 +139,41 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
     throw std::runtime_error("implicit momentum: the preconditioner of the momentum matrix failed");
 }
 
+// This rank's rows: the right-hand side S_M (b - K g), the initial residual
+// and the final one; the correction and the solution whole on every rank.
 double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi,
                                          int& iterations) {
   const auto m = static_cast<Eigen::Index>(momentum_.size());
-  const Eigen::VectorXd kg = K_ * offset;
-  rhs_.resize(m);
+  const Eigen::Index first = split_.first(), count = split_.size();
+  rhs_.setZero(m);
   x_.resize(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
+  for (Eigen::Index i = 0; i < m; ++i) x_[i] = phi[momentum_[static_cast<std::size_t>(i)]];
+  for (Eigen::Index i = first; i < split_.end(); ++i) {
     const int a = momentum_[static_cast<std::size_t>(i)];
-    rhs_[i] = b[a] - kg[a];
-    x_[i] = phi[a];
+    rhs_[i] = b[a] - K_.row(a).dot(offset);
   }
   // The correction from the previous values: A dx = b - A x0, solved to a
   // tolerance relative to that initial residual (the change a step makes),
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
-  const Eigen::VectorXd r0 = rhs_ - A_ * x_;
-  const double norm = r0.norm();
+  r0_.setZero(m);
+  r0_.segment(first, count) = rhs_.segment(first, count) - A_.middleRows(first, count) * x_;
+  const double norm = std::sqrt(split_.sum(r0_.segment(first, count).squaredNorm()));
   if (norm > 0.0 && krylov_->petsc) {
-    Eigen::VectorXd dx;  // from zero
-    iterations += krylov_->petsc->solve(r0, dx);
+    Eigen::VectorXd dx;  // from zero; whole on every rank
+    iterations += krylov_->petsc->solve(r0_, dx);
     x_ += dx;
   } else if (norm > 0.0) {
-    x_ += krylov_->solver.solve(r0);
+    x_ += krylov_->solver.solve(r0_);
     iterations += static_cast<int>(krylov_->solver.iterations());
   }
   if (!x_.allFinite()) throw std::runtime_error("implicit momentum: non-finite velocity from the momentum solve");
   phi = boundary_.velocity_prolongation() * x_ + offset;
   // Relative to the initial residual; a residual at round-off level of |b|
   // counts as converged (near a steady state the change itself is that small).
-  const double residual = (A_ * x_ - rhs_).norm();
-  return residual <= 1e-13 * rhs_.norm() ? 0.0 : residual / norm;
+  const double residual =
+      std::sqrt(split_.sum((A_.middleRows(first, count) * x_ - rhs_.segment(first, count)).squaredNorm()));
+  const double rhs_norm = std::sqrt(split_.sum(rhs_.segment(first, count).squaredNorm()));
+  return residual <= 1e-13 * rhs_norm ? 0.0 : residual / norm;
 }
 
 MomentumSolveStats ImplicitMomentum::solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,

@@ -26,8 +26,15 @@
 // default, any KSP/PC by petsc_options): A's values are copied into a PETSc
 // matrix of the same pattern at each assemble, and the solve is the same
 // correction, to the same relative tolerance, on the true residual
-// (right preconditioning). It is the momentum solve of the distributed step
-// to come (issue 12).
+// (right preconditioning).
+//
+// On several MPI ranks (kind = petsc; app/parallel_run.hpp) each rank
+// assembles and solves its block of the unknowns' rows (linalg/row_split.hpp,
+// the PETSc matrix's own row layout): K's values at those unknowns' rows, A's
+// values in those rows, the right-hand side and the initial residual there;
+// the correction comes back whole, and the residual norms are reduced over
+// the ranks. So the assembly's work is shared out, and every rank ends with
+// the same whole solution.
 #pragma once
 
 #include <memory>
@@ -37,6 +44,7 @@
 #include <Eigen/SparseCore>
 
 #include "boundary/boundary_conditions.hpp"
+#include "linalg/row_split.hpp"
 #include "linalg/solver_options.hpp"
 #include "operators/sph_operators.hpp"
 
@@ -74,9 +82,6 @@ class ImplicitMomentum {
   MomentumSolveStats solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
                            Eigen::VectorXd& v);
 
-  // K phi on every particle (rows of dummies zero), with the last assemble():
-  // the residual of the momentum equation.
-  Eigen::VectorXd apply(const Eigen::VectorXd& phi) const { return K_ * phi; }
   std::size_t unknowns() const { return momentum_.size(); }
 
  private:
@@ -87,14 +92,15 @@ class ImplicitMomentum {
   const BoundaryConditions& boundary_;
   MomentumSolverOptions options_;
   std::vector<int> momentum_;            // particle index of each unknown
-  SparseMatrix K_;                       // pattern of L; values set by assemble()
+  RowSplit split_;                       // this rank's block of the unknowns (all of them on one rank)
+  SparseMatrix K_;                       // pattern of L; assemble() sets the values of this rank's unknowns' rows
   std::vector<Eigen::Index> K_diagonal_; // index into K's values of each row's diagonal (-1: empty row)
   std::vector<int> K_column_;            // column of each of K's values
   SparseMatrix A_;                       // S_M K E, pattern fixed
   SparseMatrix T_;                       // A.values = T K.values
   struct Krylov;
   std::unique_ptr<Krylov> krylov_;
-  Eigen::VectorXd x_, rhs_;
+  Eigen::VectorXd x_, rhs_, r0_;
 };
 
 }  // namespace eisph
