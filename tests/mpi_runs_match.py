@@ -13,7 +13,10 @@ On the Re = 100, 60 x 60 cavity (cases/cavity/re100_n60.toml), transient
   3. the snapshots in pieces: each rank a .vtu of its share of the particles,
      rank 0 the .pvtu of each snapshot and the .pvd listing them;
   4. a Lagrangian method on 2 ranks is refused with exit status 2;
-  5. an output directory rank 0 cannot write ends both ranks with status 1
+  5. the steady mode (Anderson acceleration, its history kept by blocks of
+     rows on each rank, linalg/row_split.hpp) on the 30 x 30 cavity, to its
+     steady stop: 1 rank against 2 and 3 ranks, the same step count and state;
+  6. an output directory rank 0 cannot write ends both ranks with status 1
      and the error (rank 0 alone writes, so without app/run_case.cpp's
      on_writing_rank the other rank would wait in its next solve for ever).
 Compared: the centreline profiles (u, v, p at 101 points each, written to 10
@@ -26,7 +29,11 @@ order of the reductions amplified by the solve (measured: equal to the CSV's
 10 digits over the 29 steps): bound 1e-9 U. The amg run's pressure solves stop
 at |A q - b| <= 1e-10 |b|, an error in q of at most cond(A) 1e-10 ~ 1e-6 of
 |q| (cond(A) ~ 1e4 at N = 60), which the velocity sees through dt/rho G q
-(measured 1e-11 U here, 7e-10 U over 30 steps of the steady mode): bound 1e-6 U. Prints every difference.
+(measured 1e-11 U here, 7e-10 U over 30 steps of the steady mode): bound 1e-6 U.
+The steady runs differ in the order of the reductions too (the Anderson
+dot products are summed over the ranks' blocks), and their stop is the same
+fixed point reached in the same number of steps (measured: 115 steps each,
+profiles equal to 1e-11 U, the CSV's last digit): bound 1e-9 U. Prints every difference.
 """
 
 import csv
@@ -103,6 +110,10 @@ run(3, "ranks3_amg", TRANSIENT + ["solver.pressure_solver=amg"])
 run(2, "ranks2_half", TRANSIENT[:1] + ["time.end=0.2", "output.snapshot_interval=0.2"])
 run(3, "ranks3_restart", TRANSIENT, restart="ranks2_half")
 run(1, "serial_restart", TRANSIENT, restart="ranks2_half")
+STEADY = ["cavity.n=30"]
+run(1, "steady_serial", STEADY)
+run(2, "steady_ranks2", STEADY)
+run(3, "steady_ranks3", STEADY)
 refused = run(2, "lisph", ["solver.method=lisph"], expect=2)
 unwritable = run(2, "/dev/null/eisph_out", ["time.max_steps=5"], expect=1)
 if "cannot create directories" not in unwritable.stderr:
@@ -111,6 +122,11 @@ if not failures:
     compare("1 rank / 2 ranks (mumps, petsc momentum)", "serial", "ranks2", 1e-9)
     compare("1 rank / 3 ranks (amg)", "serial", "ranks3_amg", 1e-6)
     compare("restart of a 2-rank checkpoint on 1 / 3 ranks", "serial_restart", "ranks3_restart", 1e-9)
+    compare("steady mode, 1 rank / 2 ranks", "steady_serial", "steady_ranks2", 1e-9)
+    compare("steady mode, 1 rank / 3 ranks", "steady_serial", "steady_ranks3", 1e-9)
+    for out in ("steady_serial", "steady_ranks2", "steady_ranks3"):
+        if json.loads((SCRATCH / out / "summary.json").read_text())["status"] != "steady":
+            failures.append(f"{out}: did not reach the steady stop")
     fields = SCRATCH / "ranks2" / "fields"
     pvd = (fields / "cavity_re100_n60.pvd").read_text()
     pvtus = sorted(p.name for p in fields.glob("*.pvtu"))
