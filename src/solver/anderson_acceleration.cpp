@@ -34,20 +34,28 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
   const Eigen::Index first = split_.first(), count = split_.size();
   const auto x_block = x.segment(first, count);
   Eigen::VectorXd f = g.segment(first, count) - x_block;
+  // One pass over the history: the Gram matrix's new column dF^T W df_new
+  // and the right-hand side dF^T W f, reduced over the ranks together.
+  Eigen::VectorXd rhs;
   if (have_last_) {
     dx_.push_back(x_block - x_last_);
     df_.push_back(f - f_last_);
     if (static_cast<int>(df_.size()) > depth_) drop_oldest();
-    // The Gram matrix gains a row and column for the new df.
     const auto m = static_cast<Eigen::Index>(df_.size());
-    Eigen::VectorXd column(m);
-    for (Eigen::Index i = 0; i < m; ++i) column[i] = dot(df_[static_cast<std::size_t>(i)], df_.back());
-    split_.sum(column);
+    Eigen::VectorXd dots(2 * m);
+    const Eigen::VectorXd w_new = weights_.cwiseProduct(df_.back()), w_f = weights_.cwiseProduct(f);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::VectorXd& df = df_[static_cast<std::size_t>(i)];
+      dots[i] = df.dot(w_new);
+      dots[m + i] = df.dot(w_f);
+    }
+    split_.sum(dots);
     Eigen::MatrixXd gram(m, m);
     if (m > 1) gram.topLeftCorner(m - 1, m - 1) = gram_;
-    gram.col(m - 1) = column;
-    gram.row(m - 1) = column.transpose();
+    gram.col(m - 1) = dots.head(m);
+    gram.row(m - 1) = dots.head(m).transpose();
     gram_ = std::move(gram);
+    rhs = dots.tail(m);
   }
   x_last_ = x_block;
   f_last_ = f;
@@ -57,9 +65,6 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
   next_block = x_block + beta_ * f;
   while (!df_.empty()) {
     const auto m = static_cast<Eigen::Index>(df_.size());
-    Eigen::VectorXd rhs(m);
-    for (Eigen::Index i = 0; i < m; ++i) rhs[i] = dot(df_[static_cast<std::size_t>(i)], f);
-    split_.sum(rhs);
     const double scale = gram_.diagonal().maxCoeff();
     Eigen::MatrixXd regularised = gram_;
     regularised.diagonal().array() += 1e-12 * scale;
@@ -68,6 +73,7 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
     // Too ill-conditioned (nearly dependent differences): drop the oldest pair.
     if (ldlt.info() != Eigen::Success || d.minCoeff() <= 1e-10 * d.maxCoeff()) {
       drop_oldest();
+      rhs = Eigen::VectorXd(rhs.tail(m - 1));
       continue;
     }
     const Eigen::VectorXd gamma = ldlt.solve(rhs);

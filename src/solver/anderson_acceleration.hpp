@@ -40,7 +40,6 @@ class AndersonAcceleration {
   int history() const { return static_cast<int>(dx_.size()); }
 
  private:
-  double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return a.dot(weights_.cwiseProduct(b)); }
   void drop_oldest();
 
   int depth_;
