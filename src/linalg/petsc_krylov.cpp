@@ -202,6 +202,12 @@ int PetscKrylov::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   return iterations;
 }
 
+double PetscKrylov::residual_norm() const {
+  PetscReal residual = 0;
+  petsc_check(KSPGetResidualNorm(ksp_, &residual), "KSPGetResidualNorm");
+  return static_cast<double>(residual);
+}
+
 void PetscKrylov::set_operator(const PetscMatrix& A) {
   if (A.rows() != A_.rows()) throw std::invalid_argument("PetscKrylov: a new operator must have the size of the first");
   petsc_check(KSPSetReusePreconditioner(ksp_, PETSC_TRUE), "KSPSetReusePreconditioner");

@@ -77,6 +77,9 @@ class PetscKrylov {
   // the iterations (0 for preonly, as for a direct solver). Throws std::runtime_error when KSP
   // diverges or stops at max_iterations.
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // |b - A x| of the last solve as KSP computed it (with the preconditioner on
+  // the right, the unpreconditioned residual; 0 after a direct solve's preonly).
+  double residual_norm() const;
   // A new operator of the same size for the next solves, the preconditioner
   // kept as built from the constructor's matrix (KSPSetReusePreconditioner;
   // hypre keeps its own copy of the hierarchy). A: kept by reference, as the

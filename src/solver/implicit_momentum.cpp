@@ -70,6 +70,18 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   for (const int a : momentum_)
     if (K_diagonal_[static_cast<std::size_t>(a)] < 0)
       throw std::logic_error("implicit momentum: a momentum particle has no diagonal entry");
+  // The unknowns whose row of K reaches a particle that is not a momentum
+  // particle (a wall, inlet or dummy): the only rows where K g is not zero.
+  std::vector<char> is_momentum(static_cast<std::size_t>(n), 0);
+  for (const int a : momentum_) is_momentum[static_cast<std::size_t>(a)] = 1;
+  for (std::size_t i = 0; i < momentum_.size(); ++i) {
+    const int a = momentum_[i];
+    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
+      if (!is_momentum[static_cast<std::size_t>(K_.innerIndexPtr()[k])]) {
+        boundary_band_.push_back(static_cast<Eigen::Index>(i));
+        break;
+      }
+  }
 
   // A = S_M K E: its pattern, then T with A.values = T K.values.
   const auto m = static_cast<Eigen::Index>(momentum_.size());
@@ -148,32 +160,32 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   rhs_.setZero(m);
   x_.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) x_[i] = phi[momentum_[static_cast<std::size_t>(i)]];
-  for (Eigen::Index i = first; i < split_.end(); ++i) {
-    const int a = momentum_[static_cast<std::size_t>(i)];
-    rhs_[i] = b[a] - K_.row(a).dot(offset);
-  }
+  for (Eigen::Index i = first; i < split_.end(); ++i) rhs_[i] = b[momentum_[static_cast<std::size_t>(i)]];
+  for (const Eigen::Index i : boundary_band_)  // K g: g is zero on the momentum particles
+    if (i >= first && i < split_.end()) rhs_[i] -= K_.row(momentum_[static_cast<std::size_t>(i)]).dot(offset);
   // The correction from the previous values: A dx = b - A x0, solved to a
   // tolerance relative to that initial residual (the change a step makes),
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
   r0_.setZero(m);
   r0_.segment(first, count) = rhs_.segment(first, count) - A_.middleRows(first, count) * x_;
   const double norm = std::sqrt(split_.sum(r0_.segment(first, count).squaredNorm()));
+  double relative = 0;  // |r0 - A dx| / |r0|, as the solver computed it
   if (norm > 0.0 && krylov_->petsc) {
     Eigen::VectorXd dx;  // from zero; whole on every rank
     iterations += krylov_->petsc->solve(r0_, dx);
+    relative = krylov_->petsc->residual_norm() / norm;
     x_ += dx;
   } else if (norm > 0.0) {
     x_ += krylov_->solver.solve(r0_);
     iterations += static_cast<int>(krylov_->solver.iterations());
+    relative = krylov_->solver.error();
   }
   if (!x_.allFinite()) throw std::runtime_error("implicit momentum: non-finite velocity from the momentum solve");
   phi = boundary_.velocity_prolongation() * x_ + offset;
   // Relative to the initial residual; a residual at round-off level of |b|
   // counts as converged (near a steady state the change itself is that small).
-  const double residual =
-      std::sqrt(split_.sum((A_.middleRows(first, count) * x_ - rhs_.segment(first, count)).squaredNorm()));
   const double rhs_norm = std::sqrt(split_.sum(rhs_.segment(first, count).squaredNorm()));
-  return residual <= 1e-13 * rhs_norm ? 0.0 : residual / norm;
+  return relative * norm <= 1e-13 * rhs_norm ? 0.0 : relative;
 }
 
 MomentumSolveStats ImplicitMomentum::solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
