@@ -5,6 +5,8 @@
 // against the serial one it computes itself.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <petscvec.h>
@@ -36,6 +38,31 @@ TEST(RowSplit, BlocksAreTheRowsPetscGivesThisRank) {
   EXPECT_EQ(whole.first(), 0);
   EXPECT_EQ(whole.end(), 10);
   EXPECT_FALSE(whole.distributed());
+}
+
+// Blocks by weight: contiguous, covering every row, each rank's weight within
+// one row's weight of an equal share (the particles of a lattice case: fluid
+// rows of 25 entries first, then the dummies' empty rows).
+TEST(RowSplit, BalancedBlocksCarryEqualWeights) {
+  petsc_require();
+  std::vector<double> weights(14161, 1.0);
+  for (std::size_t a = 0; a < 12321; ++a) weights[a] = 26.0;
+  const RowSplit split = RowSplit::balanced(weights);
+  const int ranks = process_count(), rank = process_rank();
+  EXPECT_EQ(split.rows(), 14161);
+  double mine = 0;
+  for (Eigen::Index a = split.first(); a < split.end(); ++a) mine += weights[static_cast<std::size_t>(a)];
+  double total = 0;
+  for (const double w : weights) total += w;
+  EXPECT_NEAR(mine, total / ranks, 26.0) << "rank " << rank;
+  EXPECT_EQ(split.sum(static_cast<double>(split.size())), 14161.0);  // the blocks cover every row once
+  EXPECT_EQ(split.max(static_cast<double>(split.end())), 14161.0);
+  // Contiguous: gathering each rank's block of the row numbers gives 0, 1, 2, ...
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(14161, -1.0);
+  for (Eigen::Index a = split.first(); a < split.end(); ++a) x[a] = static_cast<double>(a);
+  split.gather(x);
+  for (Eigen::Index a = 0; a < x.size(); ++a) ASSERT_EQ(x[a], static_cast<double>(a));
+  EXPECT_THROW(RowSplit::balanced({1.0, -1.0}), std::invalid_argument);
 }
 
 TEST(RowSplit, GatherSumAndMaxGiveEveryRankTheWholeResult) {

@@ -44,6 +44,37 @@ RowSplit RowSplit::whole(Eigen::Index rows) {
   return split;
 }
 
+RowSplit RowSplit::balanced(const std::vector<double>& weights) {
+  RowSplit split = whole(static_cast<Eigen::Index>(weights.size()));
+  if (weights.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::invalid_argument("RowSplit: row count out of range");
+  double total = 0;
+  for (const double w : weights) {
+    if (!(w >= 0)) throw std::invalid_argument("RowSplit: weights must be >= 0");
+    total += w;
+  }
+  const int ranks = process_count();
+  if (ranks == 1) return split;
+  std::vector<int> starts(static_cast<std::size_t>(ranks) + 1, static_cast<int>(weights.size()));
+  starts[0] = 0;
+  double before = 0;  // the weight of rows [0, i)
+  int r = 1;
+  for (std::size_t i = 0; i < weights.size() && r < ranks; ++i) {
+    while (r < ranks && before >= total * r / ranks) starts[static_cast<std::size_t>(r++)] = static_cast<int>(i);
+    before += weights[i];
+  }
+  split.counts_.resize(static_cast<std::size_t>(ranks));
+  split.offsets_.resize(static_cast<std::size_t>(ranks));
+  for (std::size_t k = 0; k < split.counts_.size(); ++k) {
+    split.offsets_[k] = starts[k];
+    split.counts_[k] = starts[k + 1] - starts[k];
+  }
+  const auto rank = static_cast<std::size_t>(process_rank());
+  split.first_ = split.offsets_[rank];
+  split.end_ = split.first_ + split.counts_[rank];
+  return split;
+}
+
 void RowSplit::gather(Eigen::VectorXd& x) const {
   if (x.size() != rows_) throw std::invalid_argument("RowSplit::gather: size mismatch");
   if (!distributed()) return;

@@ -1,7 +1,10 @@
-// A split of n rows over the run's MPI ranks in PETSc's default layout
+// A split of n rows over the run's MPI ranks into contiguous blocks, by
+// default in PETSc's layout
 // (PETSC_DECIDE: n / size rows on each rank, one more on the first n % size),
 // so that a rank's block of a vector is the block of rows it owns in the
 // distributed matrices of the same size (linalg/petsc_matrix.hpp).
+//
+// balanced() splits by weight instead, for work no PETSc object shares.
 //
 // The replicated-data stage (app/parallel_run.hpp) shares out the work of a
 // step with it: every rank holds every field whole, computes its own block of
@@ -24,6 +27,11 @@ class RowSplit {
   explicit RowSplit(Eigen::Index rows);
   // Every row on this rank: the split of a serial computation.
   static RowSplit whole(Eigen::Index rows);
+  // Contiguous blocks of about equal total weight (a row's cost: its entries
+  // in the operators), for work that no PETSc object of the same size shares:
+  // rank r's block starts at the first row whose preceding weights reach
+  // r / size of the total.
+  static RowSplit balanced(const std::vector<double>& weights);
 
   Eigen::Index rows() const { return rows_; }    // global
   Eigen::Index first() const { return first_; }  // this rank's block [first, end)

@@ -35,6 +35,15 @@ ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
   return options;
 }
 
+// A particle's share of the step's products: its row's entries (the
+// operators share the pattern of L; an empty row, a dummy's say, weighs 1).
+std::vector<double> row_weights(const SparseMatrix& laplacian) {
+  std::vector<double> weights(static_cast<std::size_t>(laplacian.rows()));
+  for (Eigen::Index a = 0; a < laplacian.rows(); ++a)
+    weights[static_cast<std::size_t>(a)] = 1.0 + static_cast<double>(laplacian.outerIndexPtr()[a + 1] - laplacian.outerIndexPtr()[a]);
+  return weights;
+}
+
 MomentumSolverOptions momentum_options(const MethodOptions& solver) {
   MomentumSolverOptions options;
   options.tolerance = solver.momentum_tolerance;
@@ -55,7 +64,7 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
                 options.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver)),
       cfl_step_(particles_, options.reference.velocity, cfl_options(options)),
-      particle_split_(static_cast<Eigen::Index>(particles_.size())),
+      particle_split_(RowSplit::balanced(row_weights(laplacian_))),
       u_ref_(options.reference.velocity),
       l_ref_(options.reference.length),
       rho_(options.fluid.rho),
