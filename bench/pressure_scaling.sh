@@ -22,7 +22,9 @@
 #                   once, then again), and report each configuration's fastest
 #                   run with the median of the K in brackets: on a shared
 #                   machine the minimum is the steadiest estimate of the cost
-#   --eisph PATH    the binary to time (default build/eisph)
+#   --eisph LIST    the binaries to time, comma-separated (default build/eisph);
+#                   with several (a before and an after), their runs are
+#                   interleaved too, and the table's solver column names the binary
 #
 # One run at a time, each under /usr/bin/time -v (peak RSS), `uptime` before
 # and after. Per-step times come from the run's summary.json (seconds_per_step,
@@ -70,21 +72,23 @@ IFS=, read -r -a ns <<< "$NS"
 IFS=, read -r -a solvers <<< "$SOLVERS"
 IFS=, read -r -a rank_counts <<< "$RANKS"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-run_one() {  # n ranks spec dir
-  local n="$1" ranks="$2" spec="$3" dir="$4"
+IFS=, read -r -a binaries <<< "$EISPH"
+run_one() {  # n ranks spec dir binary
+  local n="$1" ranks="$2" spec="$3" dir="$4" binary="$5"
   local solver="${spec%%@*}" extra=() launch=() status=0
   [[ "$spec" == *@* ]] && extra=(--set "${spec#*@}")
   ((ranks > 1)) && launch=(mpirun -np "$ranks")
   rm -rf "$dir"
   uptime | sed 's/.*load average: //' | cut -d, -f1 > "$dir.load"
-  /usr/bin/time -v -o "$dir.time" "${launch[@]}" "$EISPH" run "$REPO/cases/cavity/re1000_n110.toml" --out "$dir" \
+  /usr/bin/time -v -o "$dir.time" "${launch[@]}" "$binary" run "$REPO/cases/cavity/re1000_n110.toml" --out "$dir" \
     --set "cavity.n=$n" --set "case.name=cavity_re1000_n$n" --set "solver.pressure_solver=$solver" \
     --set "time.max_steps=$STEPS" "${extra[@]}" "${SETS[@]}" > "$dir.log" 2>&1 || status=$?
   uptime | sed 's/.*load average: //' | cut -d, -f1 >> "$dir.load"
   echo "$status" >> "$dir.load"
 }
-run_dir() {  # n ranks spec k
+run_dir() {  # n ranks spec k binary-index
   local dir="$OUT/pressure_n${1}_r${2}_${3//[^A-Za-z0-9.=-]/_}"
+  ((${#binaries[@]} > 1)) && dir="${dir}_b$5"
   ((REPEAT > 1)) && dir="${dir}_$4"
   echo "$dir"
 }
@@ -92,8 +96,10 @@ for ((k = 1; k <= REPEAT; ++k)); do
   for n in "${ns[@]}"; do
     for ranks in "${rank_counts[@]}"; do
       for spec in "${solvers[@]}"; do
-        run_one "$n" "$ranks" "$spec" "$(run_dir "$n" "$ranks" "$spec" "$k")"
-        ((REPEAT > 1)) && echo "pressure_scaling: run $k of $REPEAT: N = $n, $ranks rank(s), $spec done"
+        for b in "${!binaries[@]}"; do
+          run_one "$n" "$ranks" "$spec" "$(run_dir "$n" "$ranks" "$spec" "$k" "$b")" "${binaries[$b]}"
+          ((REPEAT > 1)) && echo "pressure_scaling: run $k of $REPEAT: N = $n, $ranks rank(s), $spec, ${binaries[$b]} done"
+        done
       done
     done
   done
@@ -101,9 +107,12 @@ done
 for n in "${ns[@]}"; do
   for ranks in "${rank_counts[@]}"; do
     for spec in "${solvers[@]}"; do
+      for b in "${!binaries[@]}"; do
       dirs=()
-      for ((k = 1; k <= REPEAT; ++k)); do dirs+=("$(run_dir "$n" "$ranks" "$spec" "$k")"); done
-      /usr/bin/python3 - "$n" "$spec" "$ranks" "${dirs[@]}" >> "$TABLE" <<'PY'
+      for ((k = 1; k <= REPEAT; ++k)); do dirs+=("$(run_dir "$n" "$ranks" "$spec" "$k" "$b")"); done
+      label=""
+      ((${#binaries[@]} > 1)) && label=" [${binaries[$b]}]"
+      /usr/bin/python3 - "$n" "$spec$label" "$ranks" "${dirs[@]}" >> "$TABLE" <<'PY'
 import json, statistics, sys
 n, spec, ranks, dirs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 runs = []
@@ -131,6 +140,7 @@ print(f"| {n} | {particles:,} | {s.get('mpi_ranks', 1)} | {p['kind']}{spec[len(s
       f"{p['iterations_mean']:.1f} | {rss / 1024:.0f} | {before} -> {after} |")
 PY
       tail -1 "$TABLE"
+      done
     done
   done
 done
