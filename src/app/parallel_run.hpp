@@ -2,17 +2,19 @@
 //
 // This is the replicated-data stage of eisph's distribution: every rank
 // makes the whole particle set, builds every operator and holds every field,
-// and steps them in the same order. What the ranks share out is the linear
-// algebra: the pressure Poisson solve and the implicit momentum solve go
-// through PETSc on PETSC_COMM_WORLD, each rank owning a block of rows
-// (linalg/petsc_matrix.hpp), and each solution comes back whole to every rank.
-// So the ranks stay in step bit for bit, every decision the run loop takes
+// and steps them in the same order. What the ranks share out is the work:
+// the pressure Poisson solve and the implicit momentum solve go through
+// PETSc on PETSC_COMM_WORLD, each rank owning a block of rows
+// (linalg/petsc_matrix.hpp), and each solution comes back whole to every
+// rank; the step's operator products, the momentum assembly and the
+// residuals are computed by blocks of rows and gathered
+// (linalg/row_split.hpp, solver/eisph_solver.hpp). So the ranks stay in step
+// bit for bit, every decision the run loop takes
 // (steady, blown up, landed on an output time) is the same on all of them,
 // and rank 0 alone writes the outputs (fields, checkpoint, profiles, forces,
 // summary) and the log. A checkpoint holds the whole state, so it restarts on
 // any rank count. What this stage does not distribute: the particles, the
-// operators, the right-hand sides and the projection, and the memory (each
-// rank holds it all).
+// operators, the fields and the memory (each rank holds it all).
 //
 // The case's linear solvers are mapped onto their distributed counterparts:
 //   solver.pressure_solver   direct -> mumps (PETSc's LU through MUMPS),
