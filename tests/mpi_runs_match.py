@@ -116,7 +116,10 @@ run(2, "steady_ranks2", STEADY)
 run(3, "steady_ranks3", STEADY)
 refused = run(2, "lisph", ["solver.method=lisph"], expect=2)
 unwritable = run(2, "/dev/null/eisph_out", ["time.max_steps=5"], expect=1)
-if "cannot create directories" not in unwritable.stderr:
+# Rank 0 fails on its forces log (std::filesystem: "cannot create directories")
+# or a rank on its snapshot piece ("cannot create directory"), whichever comes
+# first: every rank writes a piece, so rank 1 may get there before rank 0.
+if "cannot create director" not in unwritable.stderr:
     failures.append(f"unwritable output on 2 ranks: no error message in: {unwritable.stderr[-500:]}")
 if not failures:
     compare("1 rank / 2 ranks (mumps, petsc momentum)", "serial", "ranks2", 1e-9)
