@@ -38,7 +38,16 @@ void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscI
       ++(c >= first && c < end ? diagonal : off)[static_cast<std::size_t>(r - first)];
     }
   std::vector<PetscInt> total(diagonal.size());
-  for (std::size_t k = 0; k < total.size(); ++k) total[k] = diagonal[k] + off[k];
+  for (std::size_t k = 0; k < total.size(); ++k) {
+    total[k] = diagonal[k] + off[k];
+    diagonal_entries_ += diagonal[k];
+    off_diagonal_entries_ += off[k];
+  }
+  first_row_ = first;
+  end_row_ = end;
+  PetscMPIInt ranks = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+  distributed_ = ranks > 1;
   // Each call is a no-op for the other type.
   petsc_check(MatSeqAIJSetPreallocation(mat_, 0, total.data()), "MatSeqAIJSetPreallocation");
   petsc_check(MatMPIAIJSetPreallocation(mat_, 0, diagonal.data(), 0, off.data()), "MatMPIAIJSetPreallocation");
@@ -52,31 +61,49 @@ void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscI
   }
   petsc_check(MatAssemblyBegin(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  // set_values writes into PETSc's storage entry by entry: it must hold
+  // exactly these entries (explicit zeros are kept; nothing was dropped).
+  Mat diagonal_block = mat_, off_diagonal_block = nullptr;
+  if (distributed_) petsc_check(MatMPIAIJGetSeqAIJ(mat_, &diagonal_block, &off_diagonal_block, nullptr), "MatMPIAIJGetSeqAIJ");
+  MatInfo info;
+  petsc_check(MatGetInfo(diagonal_block, MAT_LOCAL, &info), "MatGetInfo");
+  PetscInt stored = static_cast<PetscInt>(info.nz_used);
+  if (off_diagonal_block != nullptr) {
+    petsc_check(MatGetInfo(off_diagonal_block, MAT_LOCAL, &info), "MatGetInfo");
+    if (static_cast<PetscInt>(info.nz_used) != off_diagonal_entries_) stored = -1;
+  }
+  if (stored != diagonal_entries_) throw std::logic_error("PetscMatrix: PETSc does not store the matrix's pattern as given");
 }
 
+// The values go straight into PETSc's storage of the rank's rows: on one
+// rank the SeqAIJ's value array, on several the MPIAIJ's diagonal block (the
+// rank's own columns) and off-diagonal block (the others, in increasing
+// global order, as garray keeps them). Both hold each row sorted by column,
+// as the Eigen row does, so each value's place is its turn in the row: a copy
+// without a search and without an index map (MatSetValuesCOO would keep two
+// PetscCount arrays of the entries' length). The assembly that follows
+// marks the Mat changed, so that a solver rebuilds its preconditioner.
 void PetscMatrix::set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A) {
   if (A.rows() != rows_ || A.cols() != rows_) throw std::invalid_argument("PetscMatrix::set_values: size mismatch");
   if (!A.isCompressed()) throw std::invalid_argument("PetscMatrix::set_values: the matrix must be compressed");
-  PetscInt first = 0, end = 0;
-  petsc_check(MatGetOwnershipRange(mat_, &first, &end), "MatGetOwnershipRange");
-  // Each row whole, in order, into a pattern that holds it: PETSc's fast
-  // insertion (MAT_SORTED_FULL); a column outside the pattern is an error
-  // (MAT_NEW_NONZERO_ALLOCATION_ERR, set at construction).
-  petsc_check(MatSetOption(mat_, MAT_SORTED_FULL, PETSC_TRUE), "MatSetOption");
   const int* outer = A.outerIndexPtr();
-  std::vector<PetscInt> columns;
-  for (PetscInt r = first; r < end; ++r) {
-    const int begin = outer[r], count = outer[r + 1] - outer[r];
-    const PetscInt* row_columns = nullptr;
-    if constexpr (std::is_same_v<PetscInt, int>) {
-      row_columns = A.innerIndexPtr() + begin;
-    } else {
-      columns.assign(A.innerIndexPtr() + begin, A.innerIndexPtr() + begin + count);
-      row_columns = columns.data();
-    }
-    petsc_check(MatSetValues(mat_, 1, &r, static_cast<PetscInt>(count), row_columns, A.valuePtr() + begin, INSERT_VALUES),
-                "MatSetValues");
+  if (outer[end_row_] - outer[first_row_] != diagonal_entries_ + off_diagonal_entries_)
+    throw std::invalid_argument("PetscMatrix::set_values: the rank's rows do not have the matrix's pattern");
+  Mat diagonal = mat_, off_diagonal = nullptr;
+  if (distributed_) petsc_check(MatMPIAIJGetSeqAIJ(mat_, &diagonal, &off_diagonal, nullptr), "MatMPIAIJGetSeqAIJ");
+  PetscScalar* d = nullptr;
+  PetscScalar* o = nullptr;
+  petsc_check(MatSeqAIJGetArray(diagonal, &d), "MatSeqAIJGetArray");
+  if (off_diagonal != nullptr) petsc_check(MatSeqAIJGetArray(off_diagonal, &o), "MatSeqAIJGetArray");
+  const int* column = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  for (int k = outer[first_row_]; k < outer[end_row_]; ++k) {
+    if (column[k] >= first_row_ && column[k] < end_row_) *d++ = value[k];
+    else *o++ = value[k];
   }
+  petsc_check(MatSeqAIJRestoreArray(diagonal, &d), "MatSeqAIJRestoreArray");
+  if (off_diagonal != nullptr) petsc_check(MatSeqAIJRestoreArray(off_diagonal, &o), "MatSeqAIJRestoreArray");
+  // No value is stashed for another rank, so this only marks the Mat changed.
   petsc_check(MatAssemblyBegin(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 }

@@ -4,7 +4,8 @@
 // of a square Eigen sparse matrix, preallocated exactly from its row lengths
 // (split into the diagonal and off-diagonal blocks of the rank's rows, as
 // MPIAIJ wants) and filled with one MatSetValues per row; set_values refills
-// it with new values in the same pattern. Each rank inserts
+// it with new values in the same pattern, written straight into PETSc's
+// storage (the .cpp says how). Each rank inserts
 // the rows it owns (MatGetOwnershipRange), so with a replicated Eigen matrix
 // the same code makes the distributed one; on one rank it owns every row.
 //
@@ -29,8 +30,8 @@ class PetscMatrix {
   PetscMatrix& operator=(const PetscMatrix&) = delete;
 
   // New values in the same pattern (the implicit momentum's matrix, each
-  // step): each rank's rows again, then assembled; a solver of this matrix
-  // rebuilds its preconditioner at its next solve (the Mat's state changed).
+  // step): each rank's rows again; a solver of this matrix rebuilds its
+  // preconditioner at its next solve (the Mat's state changed).
   void set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A);
 
   Mat get() const { return mat_; }
@@ -41,6 +42,9 @@ class PetscMatrix {
 
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;
+  PetscInt first_row_ = 0, end_row_ = 0;  // the rank's rows
+  PetscInt diagonal_entries_ = 0, off_diagonal_entries_ = 0;  // theirs in the rank's columns, and in the others
+  bool distributed_ = false;              // MPIAIJ (several ranks), else SeqAIJ
 };
 
 class PetscVector {
