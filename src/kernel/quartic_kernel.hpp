@@ -17,11 +17,28 @@ class QuarticKernel {
   double h() const { return h_; }
   double support_radius() const { return support_factor * h_; }
   // W(r)
-  double value(double r) const;
+  double value(double r) const {
+    const double q = r / h_;
+    if (q >= 2.5) return 0.0;
+    double w = pow4(2.5 - q);
+    if (q < 1.5) w -= 5.0 * pow4(1.5 - q);
+    if (q < 0.5) w += 10.0 * pow4(0.5 - q);
+    return alpha_ * w;
+  }
   // dW/dr (<= 0); grad_a W_ab = dW/dr(r_ab) (x_a - x_b) / r_ab
-  double derivative(double r) const;
+  double derivative(double r) const {
+    const double q = r / h_;
+    if (q >= 2.5) return 0.0;
+    double dw = -4.0 * pow3(2.5 - q);
+    if (q < 1.5) dw += 20.0 * pow3(1.5 - q);
+    if (q < 0.5) dw -= 40.0 * pow3(0.5 - q);
+    return alpha_ * dw / h_;
+  }
 
  private:
+  static double pow3(double s) { return s * s * s; }
+  static double pow4(double s) { return s * s * s * s; }
+
   double h_;
   double alpha_;  // 96 / (1199 pi h^2)
 };

@@ -1,5 +1,7 @@
 #include "operators/operator_set.hpp"
 
+#include "operators/operator_pattern.hpp"
+
 namespace eisph {
 
 void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kernel) {
@@ -13,12 +15,14 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
   ops.pairs = find_neighbour_pairs(particles, kernel.h_over_dx);
   if (volumes == VolumeRule::kernel_sum_if_non_uniform && !particles.uniform())
     assign_kernel_sum_volumes(particles, ops.pairs, kernel.h_over_dx);
-  ops.laplacian = build_laplacian(particles, ops.pairs, kernel.eta_over_h, kernel.laplacian_correction);
+  const OperatorPattern pattern(particles, ops.pairs);
+  ops.laplacian = build_laplacian(particles, ops.pairs, pattern, kernel.eta_over_h, kernel.laplacian_correction);
   if (kernel.gradient_correction == GradientCorrection::linear)
     ops.uncorrected_rows = correct_kernel_gradients(particles, ops.pairs);
-  ops.divergence = build_divergence(particles, ops.pairs);
-  ops.gradient = gradient_form == PressureGradient::symmetric ? build_symmetric_gradient(particles, ops.pairs)
-                                                              : build_difference_gradient(particles, ops.pairs);
+  ops.divergence = build_divergence(particles, ops.pairs, pattern);
+  // The difference gradient's matrices are the divergence's (sph_operators.hpp).
+  ops.gradient = gradient_form == PressureGradient::symmetric ? build_symmetric_gradient(particles, ops.pairs, pattern)
+                                                              : ops.divergence;
   return ops;
 }
 

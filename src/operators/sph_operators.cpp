@@ -4,39 +4,30 @@
 #include <vector>
 
 #include "kernel/quartic_kernel.hpp"
+#include "operators/operator_pattern.hpp"
 
 namespace eisph {
 
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
-// Builds a matrix row by row: for each equation-carrying particle a and each
-// pair (a, b), `entry(k, b)` returns the coefficients on phi_b (off-diagonal)
-// and the one added to phi_a (diagonal).
-// Row a scaled by row_scale[a] when given.
+// Builds a matrix in the pairs' common pattern: for each equation-carrying
+// particle a and each pair (a, b), `coefficients(k, b)` returns the
+// coefficient on phi_b (off-diagonal) and the one added to phi_a (diagonal).
 template <class PairCoefficients>
-SparseMatrix assemble(const ParticleSet& particles, const NeighbourPairs& pairs,
-                      PairCoefficients coefficients, const std::vector<double>* row_scale = nullptr) {
-  const auto n = static_cast<Eigen::Index>(particles.size());
-  Triplets triplets;
-  triplets.reserve(pairs.size() + particles.size());
+SparseMatrix assemble(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern,
+                      PairCoefficients coefficients) {
+  std::vector<double> values(pattern.entries());
   for (std::size_t a = 0; a < particles.size(); ++a) {
     if (!carries_equations(particles.kind[a])) continue;
     double diagonal = 0;
-    const double scale = row_scale ? (*row_scale)[a] : 1.0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
-      const int b = pairs.neighbour[k];
-      const auto [off, diag] = coefficients(k, static_cast<std::size_t>(b));
-      triplets.emplace_back(static_cast<int>(a), b, scale * off);
+      const auto [off, diag] = coefficients(k, static_cast<std::size_t>(pairs.neighbour[k]));
+      values[static_cast<std::size_t>(pattern.slot(k))] = off;
       diagonal += diag;
     }
-    triplets.emplace_back(static_cast<int>(a), static_cast<int>(a), scale * diagonal);
+    values[static_cast<std::size_t>(pattern.diagonal(a))] = diagonal;
   }
-  SparseMatrix m(n, n);
-  m.setFromTriplets(triplets.begin(), triplets.end());
-  m.makeCompressed();
-  return m;
+  return pattern.matrix(values);
 }
 
 struct Coefficients {
@@ -46,24 +37,34 @@ struct Coefficients {
 }  // namespace
 
 VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs) {
+  return build_divergence(particles, pairs, OperatorPattern(particles, pairs));
+}
+
+VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs,
+                                const OperatorPattern& pattern) {
   const auto& V = particles.volume;
   return {
-      assemble(particles, pairs, [&](std::size_t k, std::size_t b) {
+      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
         return Coefficients{V[b] * pairs.gx[k], -V[b] * pairs.gx[k]};
       }),
-      assemble(particles, pairs, [&](std::size_t k, std::size_t b) {
+      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
         return Coefficients{V[b] * pairs.gy[k], -V[b] * pairs.gy[k]};
       }),
   };
 }
 
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
+  return build_symmetric_gradient(particles, pairs, OperatorPattern(particles, pairs));
+}
+
+VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs,
+                                        const OperatorPattern& pattern) {
   const auto& V = particles.volume;
   return {
-      assemble(particles, pairs, [&](std::size_t k, std::size_t b) {
+      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
         return Coefficients{V[b] * pairs.gx[k], V[b] * pairs.gx[k]};
       }),
-      assemble(particles, pairs, [&](std::size_t k, std::size_t b) {
+      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
         return Coefficients{V[b] * pairs.gy[k], V[b] * pairs.gy[k]};
       }),
   };
@@ -137,6 +138,11 @@ SecondMoment second_moment(const NeighbourPairs& pairs, std::size_t a, const dou
 
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
                              LaplacianCorrection correction) {
+  return build_laplacian(particles, pairs, OperatorPattern(particles, pairs), eta_over_h, correction);
+}
+
+SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern,
+                             double eta_over_h, LaplacianCorrection correction) {
   const auto& V = particles.volume;
   // c_ab, the coefficient of (phi_a - phi_b) in row a, pair by pair: first the
   // Morris one, x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0.
@@ -200,7 +206,7 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
       if (moment > 0)
         for (std::size_t i = 0; i < n; ++i) row[i] *= 4.0 / moment;
     }
-  return assemble(particles, pairs, [&](std::size_t k, std::size_t) { return Coefficients{-c[k], c[k]}; });
+  return assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t) { return Coefficients{-c[k], c[k]}; });
 }
 
 void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pairs, double h_over_dx) {

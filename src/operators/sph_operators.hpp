@@ -1,6 +1,8 @@
 // The linear SPH operators of the paper as constant sparse matrices over all
 // particles. Rows exist for the particles that carry equations (fluid and
 // boundary); dummy rows are empty. Density is constant, so m_b / rho_b = V_b.
+// All of them share one sparsity, the pairs' (operators/operator_pattern.hpp):
+// the overloads taking an OperatorPattern reuse it, the others compute it.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -13,6 +15,8 @@ namespace eisph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
+class OperatorPattern;  // operators/operator_pattern.hpp: the sparsity every pair operator shares
+
 struct VectorOperator {
   SparseMatrix x, y;  // the x and y parts
 };
@@ -22,11 +26,14 @@ struct VectorOperator {
 // D.x acts on the x component, D.y on the y component. Also used for the
 // conservative convection div(u phi) (eq. 18): D.x (u o phi) + D.y (v o phi).
 VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs);
+VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern);
 
 // Symmetric pressure gradient, eq. 16:
 //   (grad p)_a = rho_a sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab
 //              = sum_b V_b (p_a + p_b) grad_a W_ab
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs);
+VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs,
+                                        const OperatorPattern& pattern);
 
 // Difference pressure gradient:
 //   (grad p)_a = sum_b V_b (p_b - p_a) grad_a W_ab
@@ -70,6 +77,8 @@ VectorOperator build_difference_gradient(const ParticleSet& particles, const Nei
 // near-singular M or tensor system the row falls back to "consistent".
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
                              LaplacianCorrection correction = LaplacianCorrection::none);
+SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern,
+                             double eta_over_h, LaplacianCorrection correction = LaplacianCorrection::none);
 
 // Particle volumes of a non-uniform distribution, eq. 23:
 //   V_a = 1 / sum_b W_ab    (b over the neighbours and a itself, W_aa = W(0, h_a))
