@@ -68,48 +68,78 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
       in_cell[fill[static_cast<std::size_t>(cell_index[a])]++] = static_cast<int>(a);
   }
 
-  // Room for the pairs, as many per particle as a lattice of the largest
-  // spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more (the
-  // rebuild every Lagrangian step spent a fifth of its time growing these).
+  // The positions (and smoothing lengths) in cell order, so that a cell's
+  // candidates are read in sequence.
+  std::vector<double> sorted_x(n), sorted_y(n), sorted_h(uniform ? 0 : n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto b = static_cast<std::size_t>(in_cell[k]);
+    sorted_x[k] = particles.x[b];
+    sorted_y[k] = particles.y[b];
+    if (!uniform) sorted_h[k] = smoothing_length(particles, b, h_over_dx);
+  }
+
+  // First the pairs within the support (b, x_ab, r_ab^2 in r, h_ab), written
+  // without a branch (each candidate goes to the next slot, which advances
+  // only if it is a pair), then, in a loop of independent iterations, r_ab,
+  // W_ab and grad_a W_ab. Room as many per particle as a lattice of the
+  // largest spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more,
+  // grown when a particle's candidates might not fit.
   const double per_particle = 1.1 * 3.14159 * std::pow(QuarticKernel::support_factor * h_over_dx, 2);
-  const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
-  for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.w, &pairs.gx, &pairs.gy, &pairs.h}) column->reserve(expected);
-  pairs.neighbour.reserve(expected);
+  std::size_t room = static_cast<std::size_t>(per_particle * static_cast<double>(n));
+  const auto make_room = [&](std::size_t size) {
+    for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.h}) column->resize(size);
+    pairs.neighbour.resize(size);
+  };
+  make_room(room);
   const QuarticKernel uniform_kernel(h_over_dx * particles.dx);
+  const double uniform_h = uniform_kernel.h();
+  std::size_t count = 0;
   for (std::size_t a = 0; a < n; ++a) {
     const double xa = particles.x[a], ya = particles.y[a];
     const double ha = smoothing_length(particles, a, h_over_dx);
     const auto [cx, cy] = cell_of(xa, ya);
-    for (long jy = std::max(0L, cy - 1); jy <= std::min(ncy - 1, cy + 1); ++jy) {
+    std::size_t cells[9], cell_count = 0, candidates = 0;
+    for (long jy = std::max(0L, cy - 1); jy <= std::min(ncy - 1, cy + 1); ++jy)
       for (long kx = cx - 1; kx <= cx + 1; ++kx) {
         const long jx = periodic ? (kx + ncx) % ncx : kx;
         if (jx < 0 || jx >= ncx) continue;
-        const auto c = static_cast<std::size_t>(jy * ncx + jx);
-        for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-          const int b = in_cell[k];
-          if (static_cast<std::size_t>(b) == a) continue;
-          const double rx = particles.separation_x(xa, particles.x[b]), ry = ya - particles.y[b];
-          const double r2 = rx * rx + ry * ry;
-          const double hab = uniform ? uniform_kernel.h() : 0.5 * (ha + smoothing_length(particles, b, h_over_dx));
-          const double support = QuarticKernel::support_factor * hab;
-          if (r2 >= support * support) continue;
-          const QuarticKernel kernel = uniform ? uniform_kernel : QuarticKernel(hab);
-          const double r = std::sqrt(r2);
-          // Coincident particles (r = 0; moving particles can meet): dW/dr(0) = 0, so
-          // grad W = 0, not 0/0.
-          const double dwdr_over_r = r > 0 ? kernel.derivative(r) / r : 0.0;
-          pairs.neighbour.push_back(b);
-          pairs.r.push_back(r);
-          pairs.rx.push_back(rx);
-          pairs.ry.push_back(ry);
-          pairs.w.push_back(kernel.value(r));
-          pairs.gx.push_back(dwdr_over_r * rx);
-          pairs.gy.push_back(dwdr_over_r * ry);
-          pairs.h.push_back(hab);
-        }
+        cells[cell_count] = static_cast<std::size_t>(jy * ncx + jx);
+        candidates += cell_start[cells[cell_count] + 1] - cell_start[cells[cell_count]];
+        ++cell_count;
       }
-    }
-    pairs.offset[a + 1] = pairs.neighbour.size();
+    if (count + candidates > room) make_room(room = 2 * (count + candidates));
+    int* neighbour = pairs.neighbour.data();
+    double *r2_out = pairs.r.data(), *rx_out = pairs.rx.data(), *ry_out = pairs.ry.data(), *h_out = pairs.h.data();
+    for (std::size_t i = 0; i < cell_count; ++i)
+      for (std::size_t k = cell_start[cells[i]]; k < cell_start[cells[i] + 1]; ++k) {
+        const int b = in_cell[k];
+        const double rx = particles.separation_x(xa, sorted_x[k]), ry = ya - sorted_y[k];
+        const double r2 = rx * rx + ry * ry;
+        const double hab = uniform ? uniform_h : 0.5 * (ha + sorted_h[k]);
+        const double support = QuarticKernel::support_factor * hab;
+        neighbour[count] = b;
+        rx_out[count] = rx;
+        ry_out[count] = ry;
+        r2_out[count] = r2;
+        h_out[count] = hab;
+        count += static_cast<std::size_t>(!(r2 >= support * support) & (static_cast<std::size_t>(b) != a));
+      }
+    pairs.offset[a + 1] = count;
+  }
+  make_room(count);
+  pairs.w.resize(count);
+  pairs.gx.resize(count);
+  pairs.gy.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const QuarticKernel kernel = uniform ? uniform_kernel : QuarticKernel(pairs.h[k]);
+    const double r = std::sqrt(pairs.r[k]);
+    // Coincident particles (r = 0; moving particles can meet): dW/dr(0) = 0, so
+    // grad W = 0, not 0/0.
+    const double dwdr_over_r = r > 0 ? kernel.derivative(r) / r : 0.0;
+    pairs.r[k] = r;
+    pairs.w[k] = kernel.value(r);
+    pairs.gx[k] = dwdr_over_r * pairs.rx[k];
+    pairs.gy[k] = dwdr_over_r * pairs.ry[k];
   }
   return pairs;
 }
