@@ -35,7 +35,7 @@ struct PrecondRef {
 class IcPrecond final : public KrylovPressureSolver::Precond {
  public:
   explicit IcPrecond(const Matrix& A_s) {
-    ic_.compute(Matrix(-A_s));
+    ic_.compute(Eigen::SparseMatrix<double>(-A_s));
     if (ic_.info() != Eigen::Success) throw std::runtime_error("pressure solver: incomplete Cholesky failed");
   }
   Eigen::VectorXd apply(const Eigen::VectorXd& r) const override { return -Eigen::VectorXd(ic_.solve(r)); }
@@ -67,21 +67,42 @@ class DiagonalPrecond final : public KrylovPressureSolver::Precond {
   Eigen::VectorXd inverse_;
 };
 
-// Row k of A replaced by e_k (A column-major: row k's entries are found column by column).
+// Row k of A replaced by e_k.
 Matrix pin_row(Matrix A, int k) {
-  for (int c = 0; c < A.outerSize(); ++c)
-    for (Matrix::InnerIterator it(A, c); it; ++it)
-      if (it.row() == k) it.valueRef() = c == k ? 1.0 : 0.0;
-  if (A.coeff(k, k) != 1.0) A.coeffRef(k, k) = 1.0;  // a row without its diagonal (not from a Laplacian)
+  bool diagonal = false;
+  for (Matrix::InnerIterator it(A, k); it; ++it) {
+    it.valueRef() = it.col() == k ? 1.0 : 0.0;
+    diagonal = diagonal || it.col() == k;
+  }
+  if (!diagonal) A.coeffRef(k, k) = 1.0;  // a row without its diagonal (not from a Laplacian)
   A.prune(0.0);
   return A;
 }
 
-// What the PETSc solve takes: -M (AMG wants a positive diagonal), the
-// pinned row +e_k (its right-hand side is 0, so the sign is free).
-Matrix petsc_form(const Matrix& M, int pinned) {
-  Matrix negated = -M;
-  if (pinned >= 0) negated.coeffRef(pinned, pinned) = 1.0;
+// What the PETSc solve takes: -M (AMG wants a positive diagonal), M = A with
+// row k pinned, that row +e_k (its right-hand side is 0, so the sign is
+// free); k < 0: -A. Written row by row from A.
+Matrix petsc_form(const Matrix& A, int pinned) {
+  Matrix negated(A.rows(), A.cols());
+  const Eigen::Index row_length = pinned >= 0 ? A.outerIndexPtr()[pinned + 1] - A.outerIndexPtr()[pinned] : 0;
+  negated.resizeNonZeros(A.nonZeros() - row_length + (pinned >= 0 ? 1 : 0));
+  int* outer = negated.outerIndexPtr();
+  int* inner = negated.innerIndexPtr();
+  double* values = negated.valuePtr();
+  outer[0] = 0;
+  int next = 0;
+  for (int r = 0; r < A.outerSize(); ++r) {
+    if (r == pinned) {
+      inner[next] = r;
+      values[next++] = 1.0;
+    } else {
+      for (Matrix::InnerIterator it(A, r); it; ++it) {
+        inner[next] = static_cast<int>(it.col());
+        values[next++] = -it.value();
+      }
+    }
+    outer[r + 1] = next;
+  }
   return negated;
 }
 
@@ -99,7 +120,9 @@ KrylovPressureSolver& KrylovPressureSolver::operator=(KrylovPressureSolver&&) no
 void KrylovPressureSolver::set_matrix(Matrix A, const Matrix& A_s, Eigen::VectorXd mean_weights, bool force_rebuild) {
   const auto start = std::chrono::steady_clock::now();
   if (A.rows() != A.cols() || A.rows() == 0) throw std::invalid_argument("pressure solver: A must be square");
-  if (A_s.rows() != A.rows() || A_s.cols() != A.cols()) throw std::invalid_argument("pressure solver: A_s shape");
+  const bool needs_A_s = !amg() && settings_.preconditioner == Preconditioner::ic;
+  if (needs_A_s && (A_s.rows() != A.rows() || A_s.cols() != A.cols()))
+    throw std::invalid_argument("pressure solver: A_s shape (the ic preconditioner needs it)");
   const bool resized = A.rows() != A_.rows() || mean_weights.size() != mean_weights_.size();
   A_ = std::move(A);
   mean_weights_ = std::move(mean_weights);
@@ -107,13 +130,11 @@ void KrylovPressureSolver::set_matrix(Matrix A, const Matrix& A_s, Eigen::Vector
   if (singular()) {
     if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
     mean_weights_.maxCoeff(&pinned_);
-    for (int c = 0; c < A_.outerSize(); ++c)
-      for (Matrix::InnerIterator it(A_, c); it; ++it)
-        if (it.row() == pinned_) pinned_row_.emplace_back(c, it.value());
-    M_ = pin_row(A_, pinned_);
+    for (Matrix::InnerIterator it(A_, pinned_); it; ++it) pinned_row_.emplace_back(it.col(), it.value());
   } else {
-    M_ = A_;
+    pinned_ = -1;
   }
+  if (!amg()) M_ = pinned_ >= 0 ? pin_row(A_, pinned_) : A_;  // amg: petsc_form() makes its matrix from A
   if (resized) {  // new unknowns: nothing of the last step fits
     unit_.resize(0);
     lambda_ = 0;
@@ -140,7 +161,7 @@ void KrylovPressureSolver::build_preconditioner(const Matrix& A_s) {
   if (amg()) {
     petsc_.reset();  // it refers to the matrices
     petsc_matrix_.reset();
-    petsc_built_ = std::make_unique<PetscMatrix>(petsc_form(M_, pinned_));
+    petsc_built_ = std::make_unique<PetscMatrix>(petsc_form(A_, pinned_), PetscMatrix::CompressedRows{});
     PoissonSolverOptions options;
     options.kind = PressureSolver::amg;
     options.tolerance = settings_.tolerance;
@@ -164,7 +185,7 @@ void KrylovPressureSolver::build_preconditioner(const Matrix& A_s) {
 }
 
 void KrylovPressureSolver::set_petsc_operator() {
-  auto matrix = std::make_unique<PetscMatrix>(petsc_form(M_, pinned_));
+  auto matrix = std::make_unique<PetscMatrix>(petsc_form(A_, pinned_), PetscMatrix::CompressedRows{});
   petsc_->set_operator(*matrix);
   petsc_matrix_ = std::move(matrix);  // after: the solver no longer refers to the last one
 }

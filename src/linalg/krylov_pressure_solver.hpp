@@ -78,7 +78,7 @@ class PetscKrylov;
 
 class KrylovPressureSolver {
  public:
-  using Matrix = Eigen::SparseMatrix<double>;
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;  // compressed rows, as PETSc takes them
 
   // settings: the tolerance, max_iterations and preconditioner of the solves.
   explicit KrylovPressureSolver(const KrylovPressureOptions& settings);
@@ -87,7 +87,8 @@ class KrylovPressureSolver {
   KrylovPressureSolver& operator=(KrylovPressureSolver&&) noexcept;
 
   // This step's matrix. A: the pressure matrix; A_s: its couplings among the
-  // unknowns alone (the ic preconditioner); mean_weights: empty when A is
+  // unknowns alone (the ic preconditioner's; empty for the others, as
+  // fold_pressure_rows gives it when not asked); mean_weights: empty when A is
   // nonsingular (an outlet), else the zero-mean weights (sum 1). The
   // preconditioner is rebuilt when due (see the header's comment), or always
   // with force_rebuild.
@@ -117,8 +118,9 @@ class KrylovPressureSolver {
   int pinned_ = -1;
   std::vector<std::pair<Eigen::Index, double>> pinned_row_;  // row k of A: (column, value)
   std::unique_ptr<Precond> pre_;
-  // amg: -M with its pinned row +e_k (AMG wants a positive diagonal), the
-  // hierarchy's (kept until the next build) and this step's; GMRES + BoomerAMG.
+  // amg: -M with its pinned row +e_k (AMG wants a positive diagonal), made
+  // from A row by row (M itself is not formed), the hierarchy's (kept until
+  // the next build) and this step's; GMRES + BoomerAMG.
   std::unique_ptr<PetscMatrix> petsc_built_, petsc_matrix_;
   std::unique_ptr<PetscKrylov> petsc_;
   Eigen::VectorXd unit_;  // q_1 of the last solve (closed domains)

@@ -22,6 +22,56 @@ PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A) {
   }
 }
 
+PetscMatrix::PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, CompressedRows) {
+  petsc_require();
+  if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
+  A.makeCompressed();
+  rows_ = static_cast<PetscInt>(A.rows());
+  PetscMPIInt ranks = 1;
+  petsc_check(MPI_Comm_size(PETSC_COMM_WORLD, &ranks), "MPI_Comm_size");
+  try {
+    if constexpr (std::is_same_v<PetscInt, int>) {
+      if (ranks == 1) {
+        arrays_ = std::move(A);
+        petsc_check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, rows_, rows_, arrays_.outerIndexPtr(),
+                                              arrays_.innerIndexPtr(), arrays_.valuePtr(), &mat_),
+                    "MatCreateSeqAIJWithArrays");
+        petsc_check(MatSetOption(mat_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+        return;
+      }
+      copy_rows(A);
+    } else {
+      copy_rows(Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>(A));
+    }
+  } catch (...) {
+    if (mat_ != nullptr) MatDestroy(&mat_);  // the destructor does not run after a constructor throws
+    throw;
+  }
+}
+
+// Several ranks: each its own rows, copied in one call.
+void PetscMatrix::copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows) {
+  petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");
+  petsc_check(MatSetSizes(mat_, PETSC_DECIDE, PETSC_DECIDE, rows_, rows_), "MatSetSizes");
+  petsc_check(MatSetType(mat_, MATAIJ), "MatSetType");
+  PetscLayout row_layout = nullptr, column_layout = nullptr;
+  petsc_check(MatGetLayouts(mat_, &row_layout, &column_layout), "MatGetLayouts");
+  petsc_check(PetscLayoutSetUp(row_layout), "PetscLayoutSetUp");
+  PetscInt first = 0, end = 0;
+  petsc_check(PetscLayoutGetRange(row_layout, &first, &end), "PetscLayoutGetRange");
+  const PetscInt* outer = rows.outerIndexPtr();
+  // Each call is a no-op for the other type; the MPI one wants the rank's
+  // rows with their offsets from the first.
+  std::vector<PetscInt> local(static_cast<std::size_t>(end - first) + 1);
+  for (PetscInt r = first; r <= end; ++r) local[static_cast<std::size_t>(r - first)] = outer[r] - outer[first];
+  petsc_check(MatSeqAIJSetPreallocationCSR(mat_, outer, rows.innerIndexPtr(), rows.valuePtr()),
+              "MatSeqAIJSetPreallocationCSR");
+  petsc_check(MatMPIAIJSetPreallocationCSR(mat_, local.data(), rows.innerIndexPtr() + outer[first],
+                                           rows.valuePtr() + outer[first]),
+              "MatMPIAIJSetPreallocationCSR");
+  petsc_check(MatSetOption(mat_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+}
+
 void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows) {
   petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");
   petsc_check(MatSetSizes(mat_, PETSC_DECIDE, PETSC_DECIDE, rows_, rows_), "MatSetSizes");

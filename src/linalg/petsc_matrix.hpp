@@ -24,6 +24,13 @@ namespace eisph {
 class PetscMatrix {
  public:
   explicit PetscMatrix(const Eigen::SparseMatrix<double>& A);
+  // From compressed rows (a compressed row-major A, columns sorted in each
+  // row), for a matrix made anew every step (lisph's pressure matrix): on one
+  // rank the Mat uses A's arrays, which it keeps (MatCreateSeqAIJWithArrays,
+  // no copy); on several, each rank's rows are copied in one call
+  // (MatMPIAIJSetPreallocationCSR).
+  struct CompressedRows {};
+  PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, CompressedRows);
   ~PetscMatrix();
   PetscMatrix(const PetscMatrix&) = delete;
   PetscMatrix& operator=(const PetscMatrix&) = delete;
@@ -38,9 +45,11 @@ class PetscMatrix {
 
  private:
   void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
+  void copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
 
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> arrays_;  // CompressedRows on one rank: the Mat's storage
 };
 
 class PetscVector {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "boundary/boundary_conditions.hpp"
+#include "boundary/pressure_rows.hpp"
 #include "operators/operator_set.hpp"
 #include "linalg/krylov_pressure_solver.hpp"
 #include "linalg/poisson_solver.hpp"
@@ -77,9 +78,9 @@ StepResult LisphSolver::take_step(double max_dt) {
   const BoundaryConditions boundary(ps, options_.solver.dummy_velocity, options_.solver.outlet_pressure, kernel_.h());
   times_.neighbours_operators += seconds_since(start);
   start = Clock::now();
-  PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
   // bicgstab, amg: a Krylov solve warm-started from the last step
-  // (KrylovPressureSolver); direct: PoissonSolver, its set-up (an LU) every step.
+  // (KrylovPressureSolver), of A folded row by row (boundary/pressure_rows.hpp);
+  // direct: PoissonSolver, its set-up (an LU) every step.
   PoissonSolverOptions settings;
   settings.kind = options_.solver.lisph_pressure_solver;
   settings.tolerance = options_.solver.lisph_tolerance;
@@ -87,10 +88,13 @@ StepResult LisphSolver::take_step(double max_dt) {
   const bool krylov = settings.kind == PressureSolver::bicgstab || settings.kind == PressureSolver::amg;
   std::optional<PoissonSolver> poisson;
   if (krylov) {
+    const bool with_A_s = settings.kind == PressureSolver::bicgstab && options_.solver.preconditioner == Preconditioner::ic;
+    PressureRows system = fold_pressure_rows(op.laplacian, boundary, ps, with_A_s);
     krylov_.set_matrix(std::move(system.A), system.A_s, std::move(system.mean_weights));
     poisson_setup_seconds_ = krylov_.setup_seconds();
     singular_ = krylov_.singular();
   } else {
+    PressureSystem system = fold_pressure_system(op.laplacian, boundary, ps);
     poisson.emplace(std::move(system.A), std::move(system.A_s), settings, std::move(system.mean_weights));
     poisson_setup_seconds_ = poisson->setup_seconds();
     singular_ = poisson->singular();
