@@ -21,7 +21,8 @@
 //   diagonal  Jacobi.
 //
 // KrylovPressureOptions::kind = amg: the same closed-domain treatment and
-// warm starts (below), the solves by PETSc's GMRES with hypre's BoomerAMG
+// warm starts (below), the solves by PETSc's flexible GMRES (FGMRES: no
+// closing preconditioner application; the GMRES iterates) with hypre's BoomerAMG
 // (PetscKrylov with PressureSolver::amg's options; solver.petsc_options
 // apply) on -M, whose pinned row is +e_k, so that the hierarchy is built
 // from a nonsingular matrix with a positive diagonal. The pinned row and two

@@ -78,22 +78,20 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
     if (!uniform) sorted_h[k] = smoothing_length(particles, b, h_over_dx);
   }
 
-  // First the pairs within the support (b, x_ab, r_ab^2 in r, h_ab), written
-  // without a branch (each candidate goes to the next slot, which advances
-  // only if it is a pair), then, in a loop of independent iterations, r_ab,
-  // W_ab and grad_a W_ab. Room as many per particle as a lattice of the
-  // largest spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more,
-  // grown when a particle's candidates might not fit.
+  // First the pairs within the support (b, x_ab, r_ab^2 in r, h_ab): each
+  // particle's candidates are written to a scratch row without a branch (each
+  // to the next slot, which advances only if it is a pair) and its pairs then
+  // appended; then, in a loop of independent iterations, r_ab, W_ab and
+  // grad_a W_ab. Room reserved for as many pairs per particle as a lattice of
+  // the largest spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more.
   const double per_particle = 1.1 * 3.14159 * std::pow(QuarticKernel::support_factor * h_over_dx, 2);
-  std::size_t room = static_cast<std::size_t>(per_particle * static_cast<double>(n));
-  const auto make_room = [&](std::size_t size) {
-    for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.h}) column->resize(size);
-    pairs.neighbour.resize(size);
-  };
-  make_room(room);
+  const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
+  for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.h}) column->reserve(expected);
+  pairs.neighbour.reserve(expected);
+  std::vector<int> row_b;
+  std::vector<double> row_rx, row_ry, row_r2, row_h;
   const QuarticKernel uniform_kernel(h_over_dx * particles.dx);
   const double uniform_h = uniform_kernel.h();
-  std::size_t count = 0;
   for (std::size_t a = 0; a < n; ++a) {
     const double xa = particles.x[a], ya = particles.y[a];
     const double ha = smoothing_length(particles, a, h_over_dx);
@@ -107,9 +105,11 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
         candidates += cell_start[cells[cell_count] + 1] - cell_start[cells[cell_count]];
         ++cell_count;
       }
-    if (count + candidates > room) make_room(room = 2 * (count + candidates));
-    int* neighbour = pairs.neighbour.data();
-    double *r2_out = pairs.r.data(), *rx_out = pairs.rx.data(), *ry_out = pairs.ry.data(), *h_out = pairs.h.data();
+    if (candidates > row_b.size()) {
+      row_b.resize(candidates);
+      for (auto* column : {&row_rx, &row_ry, &row_r2, &row_h}) column->resize(candidates);
+    }
+    std::size_t count = 0;
     for (std::size_t i = 0; i < cell_count; ++i)
       for (std::size_t k = cell_start[cells[i]]; k < cell_start[cells[i] + 1]; ++k) {
         const int b = in_cell[k];
@@ -117,16 +117,22 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
         const double r2 = rx * rx + ry * ry;
         const double hab = uniform ? uniform_h : 0.5 * (ha + sorted_h[k]);
         const double support = QuarticKernel::support_factor * hab;
-        neighbour[count] = b;
-        rx_out[count] = rx;
-        ry_out[count] = ry;
-        r2_out[count] = r2;
-        h_out[count] = hab;
+        row_b[count] = b;
+        row_rx[count] = rx;
+        row_ry[count] = ry;
+        row_r2[count] = r2;
+        row_h[count] = hab;
         count += static_cast<std::size_t>(!(r2 >= support * support) & (static_cast<std::size_t>(b) != a));
       }
-    pairs.offset[a + 1] = count;
+    const auto end = static_cast<std::ptrdiff_t>(count);
+    pairs.neighbour.insert(pairs.neighbour.end(), row_b.begin(), row_b.begin() + end);
+    pairs.rx.insert(pairs.rx.end(), row_rx.begin(), row_rx.begin() + end);
+    pairs.ry.insert(pairs.ry.end(), row_ry.begin(), row_ry.begin() + end);
+    pairs.r.insert(pairs.r.end(), row_r2.begin(), row_r2.begin() + end);
+    pairs.h.insert(pairs.h.end(), row_h.begin(), row_h.begin() + end);
+    pairs.offset[a + 1] = pairs.neighbour.size();
   }
-  make_room(count);
+  const std::size_t count = pairs.neighbour.size();
   pairs.w.resize(count);
   pairs.gx.resize(count);
   pairs.gy.resize(count);
