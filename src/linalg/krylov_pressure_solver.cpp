@@ -11,6 +11,7 @@
 
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
+#include "linalg/petsc_session.hpp"
 
 namespace eisph {
 
@@ -112,6 +113,9 @@ KrylovPressureSolver::KrylovPressureSolver(const KrylovPressureOptions& settings
   if (settings_.kind != PressureSolver::bicgstab && settings_.kind != PressureSolver::amg)
     throw std::invalid_argument(std::string("pressure solver: \"") + to_string(settings_.kind) +
                                 "\" is not a Krylov solver of a changing matrix (bicgstab, amg)");
+  // amg: PETSc (and MPI, ~0.45 s) started with the solver, so that it is
+  // set-up time rather than the first step's.
+  if (amg()) petsc_require();
 }
 KrylovPressureSolver::~KrylovPressureSolver() = default;
 KrylovPressureSolver::KrylovPressureSolver(KrylovPressureSolver&&) noexcept = default;
