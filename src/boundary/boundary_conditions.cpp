@@ -20,10 +20,7 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 // when there is one, else MLS interpolation (curved walls).
 class MirrorRows {
  public:
-  MirrorRows(const ParticleSet& particles, double h) : particles_(particles), h_(h) {
-    for (std::size_t a = 0; a < particles.size(); ++a)
-      if (particles.kind[a] != ParticleKind::dummy) at_node_.emplace(node_key(particles.x[a], particles.y[a]), static_cast<int>(a));
-  }
+  MirrorRows(const ParticleSet& particles, double h) : particles_(particles), h_(h) {}
 
   // Adds the point x_l + factor (x_l - x_d) for dummy d (linked to l) as row
   // `row` of the rows being built: factor 1 is the mirror point x_m, 2 the
@@ -35,6 +32,10 @@ class MirrorRows {
       xm = particles_.x_origin + std::fmod(std::fmod(xm - particles_.x_origin, particles_.period_x) + particles_.period_x,
                                            particles_.period_x);
     const double ym = particles_.y[l] + factor * (particles_.y[l] - particles_.y[ud]);
+    if (at_node_.empty())  // the lattice nodes of the non-dummy particles, at the first point
+      for (std::size_t a = 0; a < particles_.size(); ++a)
+        if (particles_.kind[a] != ParticleKind::dummy)
+          at_node_.emplace(node_key(particles_.x[a], particles_.y[a]), static_cast<int>(a));
     const auto it = at_node_.find(node_key(xm, ym));
     if (it != at_node_.end()) {
       const auto b = static_cast<std::size_t>(it->second);

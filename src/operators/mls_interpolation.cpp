@@ -32,9 +32,11 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<int> near;
   std::vector<double> weight;
+  std::vector<Basis, Eigen::aligned_allocator<Basis>> near_basis;  // P(x_b - x_s), kept for the weights
   for (std::size_t s = 0; s < points.size(); ++s) {
     near.clear();
     weight.clear();
+    near_basis.clear();
     QuarticKernel local = kernel;
     if (!uniform) {  // h of the nearest particle (one is always within the widest support)
       std::size_t nearest = particles.size();
@@ -60,6 +62,7 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
       moment.noalias() += wb * pb * pb.transpose();
       near.push_back(static_cast<int>(b));
       weight.push_back(wb);
+      near_basis.push_back(pb);
     });
     const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(moment);
     if (near.size() < 6 || lu.rank() < 6)
@@ -67,8 +70,7 @@ SparseMatrix build_mls_interpolation(const ParticleSet& particles, const Quartic
                                std::to_string(points[s].x) + ", " + std::to_string(points[s].y) + ")");
     const Basis c = lu.solve(Basis::Unit(0));  // M^{-1} P(0), M symmetric
     for (std::size_t k = 0; k < near.size(); ++k) {
-      const auto b = static_cast<std::size_t>(near[k]);
-      const double psi = c.dot(basis(offset_x(s, b), particles.y[b] - points[s].y)) * weight[k];
+      const double psi = c.dot(near_basis[k]) * weight[k];
       triplets.emplace_back(static_cast<int>(s), near[k], psi);
     }
   }
