@@ -25,6 +25,18 @@ class QuarticKernel {
     if (q < 0.5) w += 10.0 * pow4(0.5 - q);
     return alpha_ * w;
   }
+  // W(r) and dW/dr(r) together (the same values as value() and derivative())
+  struct ValueAndDerivative {
+    double value, derivative;
+  };
+  ValueAndDerivative value_and_derivative(double r) const {
+    const double q = r / h_;
+    if (q >= 2.5) return {0.0, 0.0};
+    double w = pow4(2.5 - q), dw = -4.0 * pow3(2.5 - q);
+    if (q < 1.5) w -= 5.0 * pow4(1.5 - q), dw += 20.0 * pow3(1.5 - q);
+    if (q < 0.5) w += 10.0 * pow4(0.5 - q), dw -= 40.0 * pow3(0.5 - q);
+    return {alpha_ * w, alpha_ * dw / h_};
+  }
   // dW/dr (<= 0); grad_a W_ab = dW/dr(r_ab) (x_a - x_b) / r_ab
   double derivative(double r) const {
     const double q = r / h_;

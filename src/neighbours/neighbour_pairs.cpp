@@ -79,17 +79,16 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
   }
 
   // First the pairs within the support (b, x_ab, r_ab^2 in r, h_ab): each
-  // particle's candidates are written to a scratch row without a branch (each
-  // to the next slot, which advances only if it is a pair) and its pairs then
-  // appended; then, in a loop of independent iterations, r_ab, W_ab and
+  // particle's candidates are tested without a branch (each candidate's slot
+  // is written to the next place of a scratch row, which advances only if it
+  // is a pair) and its pairs then appended; then, in a loop of independent iterations, r_ab, W_ab and
   // grad_a W_ab. Room reserved for as many pairs per particle as a lattice of
   // the largest spacing has inside the support, pi (2.5 h/dx)^2, and a tenth more.
   const double per_particle = 1.1 * 3.14159 * std::pow(QuarticKernel::support_factor * h_over_dx, 2);
   const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
   for (auto* column : {&pairs.r, &pairs.rx, &pairs.ry, &pairs.h}) column->reserve(expected);
   pairs.neighbour.reserve(expected);
-  std::vector<int> row_b;
-  std::vector<double> row_rx, row_ry, row_r2, row_h;
+  std::vector<std::size_t> row;  // the cell-order slots of a particle's pairs
   const QuarticKernel uniform_kernel(h_over_dx * particles.dx);
   const double uniform_h = uniform_kernel.h();
   for (std::size_t a = 0; a < n; ++a) {
@@ -105,31 +104,31 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
         candidates += cell_start[cells[cell_count] + 1] - cell_start[cells[cell_count]];
         ++cell_count;
       }
-    if (candidates > row_b.size()) {
-      row_b.resize(candidates);
-      for (auto* column : {&row_rx, &row_ry, &row_r2, &row_h}) column->resize(candidates);
-    }
+    if (candidates > row.size()) row.resize(candidates);
+    const auto pair_of = [&](std::size_t k, double& rx, double& ry, double& r2, double& hab) {
+      rx = particles.separation_x(xa, sorted_x[k]);
+      ry = ya - sorted_y[k];
+      r2 = rx * rx + ry * ry;
+      hab = uniform ? uniform_h : 0.5 * (ha + sorted_h[k]);
+    };
     std::size_t count = 0;
     for (std::size_t i = 0; i < cell_count; ++i)
       for (std::size_t k = cell_start[cells[i]]; k < cell_start[cells[i] + 1]; ++k) {
-        const int b = in_cell[k];
-        const double rx = particles.separation_x(xa, sorted_x[k]), ry = ya - sorted_y[k];
-        const double r2 = rx * rx + ry * ry;
-        const double hab = uniform ? uniform_h : 0.5 * (ha + sorted_h[k]);
+        double rx, ry, r2, hab;
+        pair_of(k, rx, ry, r2, hab);
         const double support = QuarticKernel::support_factor * hab;
-        row_b[count] = b;
-        row_rx[count] = rx;
-        row_ry[count] = ry;
-        row_r2[count] = r2;
-        row_h[count] = hab;
-        count += static_cast<std::size_t>(!(r2 >= support * support) & (static_cast<std::size_t>(b) != a));
+        row[count] = k;
+        count += static_cast<std::size_t>(!(r2 >= support * support) & (static_cast<std::size_t>(in_cell[k]) != a));
       }
-    const auto end = static_cast<std::ptrdiff_t>(count);
-    pairs.neighbour.insert(pairs.neighbour.end(), row_b.begin(), row_b.begin() + end);
-    pairs.rx.insert(pairs.rx.end(), row_rx.begin(), row_rx.begin() + end);
-    pairs.ry.insert(pairs.ry.end(), row_ry.begin(), row_ry.begin() + end);
-    pairs.r.insert(pairs.r.end(), row_r2.begin(), row_r2.begin() + end);
-    pairs.h.insert(pairs.h.end(), row_h.begin(), row_h.begin() + end);
+    for (std::size_t i = 0; i < count; ++i) {
+      double rx, ry, r2, hab;
+      pair_of(row[i], rx, ry, r2, hab);
+      pairs.neighbour.push_back(in_cell[row[i]]);
+      pairs.rx.push_back(rx);
+      pairs.ry.push_back(ry);
+      pairs.r.push_back(r2);
+      pairs.h.push_back(hab);
+    }
     pairs.offset[a + 1] = pairs.neighbour.size();
   }
   const std::size_t count = pairs.neighbour.size();
@@ -141,9 +140,10 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_
     const double r = std::sqrt(pairs.r[k]);
     // Coincident particles (r = 0; moving particles can meet): dW/dr(0) = 0, so
     // grad W = 0, not 0/0.
-    const double dwdr_over_r = r > 0 ? kernel.derivative(r) / r : 0.0;
+    const auto [w, dwdr] = kernel.value_and_derivative(r);
+    const double dwdr_over_r = r > 0 ? dwdr / r : 0.0;
     pairs.r[k] = r;
-    pairs.w[k] = kernel.value(r);
+    pairs.w[k] = w;
     pairs.gx[k] = dwdr_over_r * pairs.rx[k];
     pairs.gy[k] = dwdr_over_r * pairs.ry[k];
   }
