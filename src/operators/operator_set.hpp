@@ -9,6 +9,8 @@
 //   4. kernel.gradient_correction = "linear": grad W -> L_a grad W (Bonet & Lok)
 //   5. D (eq. 17, also the conservative convection) and G (the difference
 //      form, or the paper's symmetric eq. 16)
+// Steps 3 and 5 write their values into one sparsity computed once from the
+// pairs (operator_pattern.hpp); the difference G is D's matrices.
 #pragma once
 
 #include <cstddef>
