@@ -25,13 +25,21 @@ namespace eisph {
 class PetscMatrix {
  public:
   explicit PetscMatrix(const Eigen::SparseMatrix<double>& A);
+  // From compressed rows (a compressed row-major A, columns sorted in each
+  // row), for a matrix made anew every step (lisph's pressure matrix): on one
+  // rank the Mat uses A's arrays, which it keeps (MatCreateSeqAIJWithArrays,
+  // no copy); on several, each rank's rows are copied in one call
+  // (MatMPIAIJSetPreallocationCSR).
+  struct CompressedRows {};
+  PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, CompressedRows);
   ~PetscMatrix();
   PetscMatrix(const PetscMatrix&) = delete;
   PetscMatrix& operator=(const PetscMatrix&) = delete;
 
   // New values in the same pattern (the implicit momentum's matrix, each
   // step): each rank's rows again; a solver of this matrix rebuilds its
-  // preconditioner at its next solve (the Mat's state changed).
+  // preconditioner at its next solve (the Mat's state changed). For a
+  // matrix of the first constructor only.
   void set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A);
 
   Mat get() const { return mat_; }
@@ -39,12 +47,17 @@ class PetscMatrix {
 
  private:
   void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
+  void copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
 
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;
-  PetscInt first_row_ = 0, end_row_ = 0;  // the rank's rows
-  PetscInt diagonal_entries_ = 0, off_diagonal_entries_ = 0;  // theirs in the rank's columns, and in the others
-  bool distributed_ = false;              // MPIAIJ (several ranks), else SeqAIJ
+  // set_values' bookkeeping (the first constructor): the rank's rows, their
+  // entries in the rank's columns and in the others, MPIAIJ or SeqAIJ.
+  PetscInt first_row_ = 0, end_row_ = 0;
+  PetscInt diagonal_entries_ = 0, off_diagonal_entries_ = 0;
+  bool distributed_ = false;
+  bool refillable_ = false;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> arrays_;  // CompressedRows on one rank: the Mat's storage
 };
 
 class PetscVector {
