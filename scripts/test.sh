@@ -23,9 +23,10 @@ ctest --test-dir build --output-on-failure -j2
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DEISPH_SANITIZE=ON -DEISPH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)" --target eisph_tests eisph
-# (lisph's default pressure solve is PETSc's amg: its tests start PETSc too;
+# (lisph's default pressure solve is PETSc's amg: its tests, and any test that
+# makes a lisph solver, start PETSc; RowSplit: the row split starts PETSc;
 # Mpi*: the multi-rank tests, under mpirun)
-petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi)'
+petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi|RowSplit\.|BodyForceEvaluation\.LagrangianSolversRefuseAFieldForce)'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
