@@ -15,6 +15,11 @@ namespace eisph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
+// True if a and b are compressed with the same rows, columns and entries'
+// positions (the pair operators built on one OperatorPattern are), so that
+// their value arrays can be walked together.
+bool same_pattern(const SparseMatrix& a, const SparseMatrix& b);
+
 class OperatorPattern;  // operators/operator_pattern.hpp: the sparsity every pair operator shares
 
 struct VectorOperator {

@@ -35,6 +35,7 @@ ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
   return options;
 }
 
+
 // A particle's share of the step's products: its row's entries (the
 // operators share the pattern of L; an empty row, a dummy's say, weighs 1).
 std::vector<double> row_weights(const SparseMatrix& laplacian) {
@@ -72,6 +73,9 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
       body_force_(options.fluid.body_force) {
   body_force_.evaluate(particles_, 0.0, force_x_, force_y_);
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
+  for (const SparseMatrix* op : {&divergence_.x, &divergence_.y, &gradient_.x, &gradient_.y})
+    if (!same_pattern(laplacian_, *op))  // steady_equation_residual's single pass
+      throw std::logic_error("EisphSolver: L, D and G must share one compressed pattern");
   dt_eq22_ = eisph_time_step(options.time.courant, kernel_.h(), u_ref_, nu_);
   t_ref_ = eisph_time_step(1.0, kernel_.h(), u_ref_, nu_);  // min(0.4 h/U, 0.125 h^2/nu)
   const auto n = static_cast<Eigen::Index>(particles_.size());
@@ -291,17 +295,35 @@ double EisphSolver::steady_equation_residual() const {
   const Eigen::VectorXd& force_y = fy_now.size() ? fy_now : force_y_;
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
-  // This rank's rows of the particles, then the maximum over the ranks.
-  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
-  if (count == 0) return particle_split_.max(0.0) * l_ref_ / (u_ref_ * u_ref_);
-  const auto rows = [&](const SparseMatrix& A) { return A.middleRows(first, count); };
-  const Eigen::VectorXd uu = u.cwiseProduct(u), uv = u.cwiseProduct(v), vv = v.cwiseProduct(v);
-  const Eigen::ArrayXd ru = (nu_ * (rows(laplacian_) * u) - rows(divergence_.x) * uu - rows(divergence_.y) * uv -
-                             (rows(gradient_.x) * state_.p) / rho_ + force_x.segment(first, count)).array();
-  const Eigen::ArrayXd rv = (nu_ * (rows(laplacian_) * v) - rows(divergence_.x) * uv - rows(divergence_.y) * vv -
-                             (rows(gradient_.y) * state_.p) / rho_ + force_y.segment(first, count)).array();
-  const double local = ((ru.square() + rv.square()).sqrt() * momentum_mask_.segment(first, count).array()).maxCoeff();
-  return particle_split_.max(local) * l_ref_ / (u_ref_ * u_ref_);
+  const Eigen::VectorXd& p = state_.p;
+  // One pass over this rank's momentum rows (L, D and G share one pattern),
+  // then the maximum over the ranks. A NaN is kept (!(r <= largest)).
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* column = laplacian_.innerIndexPtr();
+  const double* l = laplacian_.valuePtr();
+  const double* dx = divergence_.x.valuePtr();
+  const double* dy = divergence_.y.valuePtr();
+  const double* gx = gradient_.x.valuePtr();
+  const double* gy = gradient_.y.valuePtr();
+  double largest = 0;
+  for (Eigen::Index a = particle_split_.first(); a < particle_split_.end(); ++a) {
+    if (momentum_mask_[a] == 0.0) continue;
+    double lu = 0, lv = 0, cu = 0, cv = 0, px = 0, py = 0;  // L u, L v, div(u u), div(u v), G p
+    for (int e = outer[a]; e < outer[a + 1]; ++e) {
+      const int b = column[e];
+      lu += l[e] * u[b];
+      lv += l[e] * v[b];
+      cu += (dx[e] * u[b] + dy[e] * v[b]) * u[b];
+      cv += (dx[e] * u[b] + dy[e] * v[b]) * v[b];
+      px += gx[e] * p[b];
+      py += gy[e] * p[b];
+    }
+    const double ru = nu_ * lu - cu - px / rho_ + force_x[a];
+    const double rv = nu_ * lv - cv - py / rho_ + force_y[a];
+    const double r = std::sqrt(ru * ru + rv * rv);
+    if (!(r <= largest)) largest = r;
+  }
+  return particle_split_.max(largest) * l_ref_ / (u_ref_ * u_ref_);
 }
 
 // Steady mode's unknowns: u and v on the momentum particles, p on the

@@ -11,16 +11,6 @@
 
 namespace eisph {
 
-namespace {
-
-bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
-  if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
-  return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
-         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
-}
-
-}  // namespace
-
 // kind = bicgstab: Eigen's solver; kind = petsc: A copied into a PETSc matrix
 // of the same pattern and solved by KSP (made at the first assemble).
 struct ImplicitMomentum::Krylov {
