@@ -12,14 +12,7 @@ struct RowBuilder {
   std::vector<int> outer{0}, inner;
   std::vector<double> values;
 
-  SparseMatrix matrix(Eigen::Index rows, Eigen::Index cols) const {
-    SparseMatrix m(rows, cols);
-    m.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-    std::copy(outer.begin(), outer.end(), m.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), m.innerIndexPtr());
-    std::copy(values.begin(), values.end(), m.valuePtr());
-    return m;
-  }
+  SparseMatrix matrix(Eigen::Index rows, Eigen::Index cols) const { return compressed_matrix(rows, cols, outer, inner, values); }
 };
 
 }  // namespace

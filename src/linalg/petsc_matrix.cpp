@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "linalg/petsc_error.hpp"
@@ -27,11 +28,9 @@ PetscMatrix::PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, Compres
   if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
   A.makeCompressed();
   rows_ = static_cast<PetscInt>(A.rows());
-  PetscMPIInt ranks = 1;
-  petsc_check(MPI_Comm_size(PETSC_COMM_WORLD, &ranks), "MPI_Comm_size");
   try {
     if constexpr (std::is_same_v<PetscInt, int>) {
-      if (ranks == 1) {
+      if (process_count() == 1) {
         arrays_ = std::move(A);
         petsc_check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, rows_, rows_, arrays_.outerIndexPtr(),
                                               arrays_.innerIndexPtr(), arrays_.valuePtr(), &mat_),
@@ -95,9 +94,7 @@ void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscI
   }
   first_row_ = first;
   end_row_ = end;
-  PetscMPIInt ranks = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
-  distributed_ = ranks > 1;
+  distributed_ = process_count() > 1;
   // Each call is a no-op for the other type.
   petsc_check(MatSeqAIJSetPreallocation(mat_, 0, total.data()), "MatSeqAIJSetPreallocation");
   petsc_check(MatMPIAIJSetPreallocation(mat_, 0, diagonal.data(), 0, off.data()), "MatMPIAIJSetPreallocation");
@@ -113,17 +110,25 @@ void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscI
   petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   // set_values writes into PETSc's storage entry by entry: it must hold
   // exactly these entries (explicit zeros are kept; nothing was dropped).
-  Mat diagonal_block = mat_, off_diagonal_block = nullptr;
-  if (distributed_) petsc_check(MatMPIAIJGetSeqAIJ(mat_, &diagonal_block, &off_diagonal_block, nullptr), "MatMPIAIJGetSeqAIJ");
-  MatInfo info;
-  petsc_check(MatGetInfo(diagonal_block, MAT_LOCAL, &info), "MatGetInfo");
-  PetscInt stored = static_cast<PetscInt>(info.nz_used);
-  if (off_diagonal_block != nullptr) {
-    petsc_check(MatGetInfo(off_diagonal_block, MAT_LOCAL, &info), "MatGetInfo");
-    if (static_cast<PetscInt>(info.nz_used) != off_diagonal_entries_) stored = -1;
-  }
-  if (stored != diagonal_entries_) throw std::logic_error("PetscMatrix: PETSc does not store the matrix's pattern as given");
+  const auto stored = [](Mat block) {
+    MatInfo info;
+    petsc_check(MatGetInfo(block, MAT_LOCAL, &info), "MatGetInfo");
+    return static_cast<PetscInt>(info.nz_used);
+  };
+  const auto [diagonal_block, off_diagonal_block] = blocks();
+  if (stored(diagonal_block) != diagonal_entries_ ||
+      (off_diagonal_block != nullptr && stored(off_diagonal_block) != off_diagonal_entries_))
+    throw std::logic_error("PetscMatrix: PETSc does not store the matrix's pattern as given");
   refillable_ = true;
+}
+
+// The SeqAIJ storage of the rank's rows: the matrix itself on one rank; on
+// several the MPIAIJ's diagonal block and off-diagonal block.
+std::pair<Mat, Mat> PetscMatrix::blocks() const {
+  if (!distributed_) return {mat_, nullptr};
+  Mat diagonal = nullptr, off_diagonal = nullptr;
+  petsc_check(MatMPIAIJGetSeqAIJ(mat_, &diagonal, &off_diagonal, nullptr), "MatMPIAIJGetSeqAIJ");
+  return {diagonal, off_diagonal};
 }
 
 // The values go straight into PETSc's storage of the rank's rows: on one
@@ -141,8 +146,7 @@ void PetscMatrix::set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>&
   const int* outer = A.outerIndexPtr();
   if (outer[end_row_] - outer[first_row_] != diagonal_entries_ + off_diagonal_entries_)
     throw std::invalid_argument("PetscMatrix::set_values: the rank's rows do not have the matrix's pattern");
-  Mat diagonal = mat_, off_diagonal = nullptr;
-  if (distributed_) petsc_check(MatMPIAIJGetSeqAIJ(mat_, &diagonal, &off_diagonal, nullptr), "MatMPIAIJGetSeqAIJ");
+  const auto [diagonal, off_diagonal] = blocks();
   PetscScalar* d = nullptr;
   PetscScalar* o = nullptr;
   petsc_check(MatSeqAIJGetArray(diagonal, &d), "MatSeqAIJGetArray");

@@ -16,6 +16,8 @@
 // callers, which hold whole fields, see the same solution on every rank.
 #pragma once
 
+#include <utility>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <petscmat.h>
@@ -48,6 +50,7 @@ class PetscMatrix {
  private:
   void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
   void copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
+  std::pair<Mat, Mat> blocks() const;  // the rank's diagonal and off-diagonal SeqAIJ blocks (one rank: the Mat, none)
 
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;

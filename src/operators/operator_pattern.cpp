@@ -55,12 +55,7 @@ OperatorPattern::OperatorPattern(const ParticleSet& particles, const NeighbourPa
 SparseMatrix OperatorPattern::matrix(const std::vector<double>& values) const {
   if (values.size() != inner_.size()) throw std::invalid_argument("OperatorPattern: one value per entry");
   const auto n = static_cast<Eigen::Index>(rows());
-  SparseMatrix m(n, n);
-  m.resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
-  std::copy(outer_.begin(), outer_.end(), m.outerIndexPtr());
-  std::copy(inner_.begin(), inner_.end(), m.innerIndexPtr());
-  std::copy(values.begin(), values.end(), m.valuePtr());
-  return m;
+  return compressed_matrix(n, n, outer_, inner_, values);
 }
 
 }  // namespace eisph

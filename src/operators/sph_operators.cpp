@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "kernel/quartic_kernel.hpp"
@@ -15,6 +16,19 @@ bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
     return false;
   return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
          std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+SparseMatrix compressed_matrix(Eigen::Index rows, Eigen::Index cols, const std::vector<int>& outer,
+                               const std::vector<int>& inner, const std::vector<double>& values) {
+  if (outer.size() != static_cast<std::size_t>(rows) + 1 || values.size() != inner.size() ||
+      outer.back() != static_cast<int>(inner.size()))
+    throw std::invalid_argument("compressed_matrix: arrays of inconsistent sizes");
+  SparseMatrix m(rows, cols);
+  m.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), m.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), m.innerIndexPtr());
+  std::copy(values.begin(), values.end(), m.valuePtr());
+  return m;
 }
 
 namespace {

@@ -5,6 +5,8 @@
 // the overloads taking an OperatorPattern reuse it, the others compute it.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/SparseCore>
 
 #include "neighbours/neighbour_pairs.hpp"
@@ -19,6 +21,11 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 // positions (the pair operators built on one OperatorPattern are), so that
 // their value arrays can be walked together.
 bool same_pattern(const SparseMatrix& a, const SparseMatrix& b);
+
+// The compressed row-major matrix of the given arrays (outer: rows + 1
+// offsets; inner: each row's columns, increasing; one value per entry).
+SparseMatrix compressed_matrix(Eigen::Index rows, Eigen::Index cols, const std::vector<int>& outer,
+                               const std::vector<int>& inner, const std::vector<double>& values);
 
 class OperatorPattern;  // operators/operator_pattern.hpp: the sparsity every pair operator shares
 

@@ -311,10 +311,11 @@ double EisphSolver::steady_equation_residual() const {
     double lu = 0, lv = 0, cu = 0, cv = 0, px = 0, py = 0;  // L u, L v, div(u u), div(u v), G p
     for (int e = outer[a]; e < outer[a + 1]; ++e) {
       const int b = column[e];
+      const double flux = dx[e] * u[b] + dy[e] * v[b];  // the pair's share of div(u .)
       lu += l[e] * u[b];
       lv += l[e] * v[b];
-      cu += (dx[e] * u[b] + dy[e] * v[b]) * u[b];
-      cv += (dx[e] * u[b] + dy[e] * v[b]) * v[b];
+      cu += flux * u[b];
+      cv += flux * v[b];
       px += gx[e] * p[b];
       py += gy[e] * p[b];
     }
