@@ -164,8 +164,8 @@ TEST(GradientCorrection, MakesTheGradientExactForLinearFieldsOnAGradedSet) {
   const SphOperators corrected = build_sph_operators(p, kernel, PressureGradient::difference);
   EXPECT_EQ(corrected.uncorrected_rows, 0u);
   const Eigen::VectorXd phi = sample(p, [](double x, double y) { return 0.3 + 1.7 * x - 0.9 * y; });
-  const Eigen::VectorXd gx = corrected.gradient.x * phi, gy = corrected.gradient.y * phi;
-  const Eigen::VectorXd gx0 = plain.gradient.x * phi;
+  const Eigen::VectorXd gx = corrected.gradient().x * phi, gy = corrected.gradient().y * phi;
+  const Eigen::VectorXd gx0 = plain.gradient().x * phi;
   double plain_error = 0;
   for (std::size_t a = 0; a < p.size(); ++a) {
     if (p.kind[a] != ParticleKind::fluid) continue;
@@ -187,7 +187,7 @@ TEST(GradientCorrection, LeavesALatticeInteriorAsItWasUpToTheLatticeMoment) {
   kernel.gradient_correction = GradientCorrection::linear;
   const SphOperators corrected = build_sph_operators(p, kernel, PressureGradient::difference);
   const Eigen::VectorXd phi = sample(p, [](double x, double y) { return std::sin(3 * x) * std::cos(2 * y); });
-  const Eigen::VectorXd a0 = plain.gradient.x * phi, a1 = corrected.gradient.x * phi;
+  const Eigen::VectorXd a0 = plain.gradient().x * phi, a1 = corrected.gradient().x * phi;
   for (const int a : deep_interior(p)) EXPECT_NEAR(a1[a] * 1.00249, a0[a], 2e-4 * (std::abs(a0[a]) + 1e-3)) << a;
 }
 
@@ -295,7 +295,7 @@ TEST(MomentumExchange, InternalPartVanishesForAntisymmetricPairTermsOnly) {
   const Eigen::VectorXd f = sample(p, [](double x, double y) { return std::sin(2 * x + 0.5) * std::cos(y) + x * x; });
   CaseConfig::Kernel kernel;
   const SphOperators plain = build_sph_operators(p, kernel, PressureGradient::symmetric);
-  const ForceSum g = force_sum(plain.gradient.x, f, fluid, p.volume, +1.0);
+  const ForceSum g = force_sum(plain.gradient().x, f, fluid, p.volume, +1.0);
   const ForceSum l = force_sum(plain.laplacian, f, fluid, p.volume, -1.0);
   EXPECT_LT(std::abs(g.internal), 1e-12 * std::abs(g.net) + 1e-13);
   EXPECT_LT(std::abs(l.internal), 1e-10 * std::abs(l.net));
@@ -304,7 +304,7 @@ TEST(MomentumExchange, InternalPartVanishesForAntisymmetricPairTermsOnly) {
   kernel.gradient_correction = GradientCorrection::linear;
   kernel.laplacian_correction = LaplacianCorrection::quadratic;
   const SphOperators corrected = build_sph_operators(p, kernel, PressureGradient::difference);
-  const ForceSum gc = force_sum(corrected.gradient.x, f, fluid, p.volume, -1.0);
+  const ForceSum gc = force_sum(corrected.gradient().x, f, fluid, p.volume, -1.0);
   const ForceSum lc = force_sum(corrected.laplacian, f, fluid, p.volume, -1.0);
   std::printf("graded set: internal / net: symmetric G %.1e, Morris L %.1e; corrected G %.1e, quadratic L %.1e\n",
               g.internal / g.net, l.internal / l.net, gc.internal / gc.net, lc.internal / lc.net);

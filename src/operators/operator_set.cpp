@@ -13,6 +13,7 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
                                  PressureGradient gradient_form, VolumeRule volumes) {
   SphOperators ops;
   ops.pairs = find_neighbour_pairs(particles, kernel.h_over_dx);
+  ops.pair_count = ops.pairs.size();
   if (volumes == VolumeRule::kernel_sum_if_non_uniform && !particles.uniform())
     assign_kernel_sum_volumes(particles, ops.pairs, kernel.h_over_dx);
   const OperatorPattern pattern(particles, ops.pairs);
@@ -21,8 +22,8 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
     ops.uncorrected_rows = correct_kernel_gradients(particles, ops.pairs);
   ops.divergence = build_divergence(particles, ops.pairs, pattern);
   // The difference gradient's matrices are the divergence's (sph_operators.hpp).
-  ops.gradient = gradient_form == PressureGradient::symmetric ? build_symmetric_gradient(particles, ops.pairs, pattern)
-                                                              : ops.divergence;
+  if (gradient_form == PressureGradient::symmetric)
+    ops.symmetric_gradient = build_symmetric_gradient(particles, ops.pairs, pattern);
   return ops;
 }
 

@@ -23,11 +23,18 @@
 namespace eisph {
 
 struct SphOperators {
-  NeighbourPairs pairs;           // with the corrected gradients when asked
+  NeighbourPairs pairs;           // with the corrected gradients when asked (empty after release_pairs)
+  std::size_t pair_count = 0;     // the pairs' number, kept by release_pairs
   VectorOperator divergence;      // D
-  VectorOperator gradient;        // G
+  VectorOperator symmetric_gradient;  // the paper's eq. 16 when asked for; empty otherwise
   SparseMatrix laplacian;         // L
   std::size_t uncorrected_rows = 0;  // gradient correction: rows left as they were (near-singular moments)
+
+  // G: the difference form is D's own matrices, not a copy of them.
+  const VectorOperator& gradient() const { return symmetric_gradient.x.size() > 0 ? symmetric_gradient : divergence; }
+  // Frees the pairs (60 bytes each, 25 a particle on a lattice): a solver
+  // whose particles never move needs only the matrices once they are built.
+  void release_pairs() { pairs = NeighbourPairs{}; }
 };
 
 // How step 2 treats the volumes: eq. 23 on non-uniform distributions (a

@@ -54,13 +54,21 @@ MomentumSolverOptions momentum_options(const MethodOptions& solver) {
   return options;
 }
 
+// The operators of the particles without their pairs, which nothing needs
+// once the matrices are built: they would be a fifth of the memory.
+SphOperators operators_without_pairs(ParticleSet& particles, const FlowOptions& options) {
+  SphOperators ops = build_sph_operators(particles, options.kernel, options.solver.pressure_gradient);
+  ops.release_pairs();
+  return ops;
+}
+
 }  // namespace
 
 EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
     : options_(options),
       particles_(std::move(particles)),
       kernel_(options.kernel.h_over_dx * particles_.dx),
-      operators_(build_sph_operators(particles_, options.kernel, options.solver.pressure_gradient)),
+      operators_(operators_without_pairs(particles_, options)),
       boundary_(particles_, options.solver.dummy_velocity, options.solver.outlet_pressure, kernel_.h(),
                 options.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver)),

@@ -83,7 +83,7 @@ class EisphSolver final : public FlowSolver {
   const BoundaryConditions& boundary() const { return boundary_; }
   std::size_t interpolated_mirror_points() const { return boundary_.interpolated_mirror_points(); }
   bool pressure_singular() const { return poisson_.singular(); }
-  std::size_t neighbour_pairs() const override { return pairs_.size(); }
+  std::size_t neighbour_pairs() const override { return operators_.pair_count; }
   MethodDescription describe() const override;   // solver/method_reports.cpp
   MethodRecord record(double steps) const override;
   // summary.json's "momentum_balance": the discrete forces summed over the fluid (method_reports.cpp).
@@ -121,10 +121,9 @@ class EisphSolver final : public FlowSolver {
   FlowOptions options_;
   ParticleSet particles_;
   QuarticKernel kernel_;                  // at the smallest spacing dx: the time step's h
-  SphOperators operators_;                // built once (operators/operator_set.hpp)
-  const NeighbourPairs& pairs_ = operators_.pairs;
+  SphOperators operators_;                // built once (operators/operator_set.hpp), the pairs then freed
   const VectorOperator& divergence_ = operators_.divergence;  // D (eq. 17)
-  const VectorOperator& gradient_ = operators_.gradient;      // G (difference form, or the paper's eq. 16)
+  const VectorOperator& gradient_ = operators_.gradient();      // G (difference form, or the paper's eq. 16)
   const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                              // A = S L P, fixed

@@ -51,12 +51,9 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   const SparseMatrix& E = boundary.velocity_prolongation();
   const Eigen::Index n = K_.rows();
   K_diagonal_.assign(static_cast<std::size_t>(n), -1);
-  K_column_.resize(static_cast<std::size_t>(K_.nonZeros()));
   for (Eigen::Index a = 0; a < n; ++a)
-    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k) {
-      K_column_[static_cast<std::size_t>(k)] = K_.innerIndexPtr()[k];
+    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
       if (K_.innerIndexPtr()[k] == a) K_diagonal_[static_cast<std::size_t>(a)] = k;
-    }
   for (const int a : momentum_)
     if (K_diagonal_[static_cast<std::size_t>(a)] < 0)
       throw std::logic_error("implicit momentum: a momentum particle has no diagonal entry");
@@ -115,10 +112,11 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
   const double* dy = divergence_.y.valuePtr();
   double* k = K_.valuePtr();
   const int* outer = K_.outerIndexPtr();
+  const int* column = K_.innerIndexPtr();
   for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
     const int a = momentum_[static_cast<std::size_t>(i)];
     for (int e = outer[a]; e < outer[a + 1]; ++e) {
-      const int b = K_column_[static_cast<std::size_t>(e)];
+      const int b = column[e];
       k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
     }
     k[K_diagonal_[static_cast<std::size_t>(a)]] += diagonal;

@@ -95,7 +95,6 @@ class ImplicitMomentum {
   RowSplit split_;                       // this rank's block of the unknowns (all of them on one rank)
   SparseMatrix K_;                       // pattern of L; assemble() sets the values of this rank's unknowns' rows
   std::vector<Eigen::Index> K_diagonal_; // index into K's values of each row's diagonal (-1: empty row)
-  std::vector<int> K_column_;            // column of each of K's values
   std::vector<Eigen::Index> boundary_band_;  // unknowns whose row of K sees a wall, inlet or dummy (K g there only)
   SparseMatrix A_;                       // S_M K E, pattern fixed
   SparseMatrix T_;                       // A.values = T K.values

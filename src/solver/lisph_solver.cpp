@@ -119,8 +119,8 @@ StepResult LisphSolver::take_step(double max_dt) {
   if (stabilised) {
     p_n = boundary.pressure_prolongation() * (boundary.unknown_rows() * gather(state_.p, active)) +
           boundary.pressure_offset();
-    gpx = op.gradient.x * p_n;
-    gpy = op.gradient.y * p_n;
+    gpx = op.gradient().x * p_n;
+    gpy = op.gradient().y * p_n;
     u_star -= (dt_ / rho_) * gpx;
     v_star -= (dt_ / rho_) * gpy;
   }
@@ -162,8 +162,8 @@ StepResult LisphSolver::take_step(double max_dt) {
   const Eigen::VectorXd q_all = boundary.pressure_prolongation() * q;
   const Eigen::VectorXd p = stabilised ? Eigen::VectorXd(p_n + q_all) : Eigen::VectorXd(q_all + boundary.pressure_offset());
   const Eigen::VectorXd& correction = stabilised ? q_all : p;
-  Eigen::VectorXd u_new = u_star - (dt_ / rho_) * (op.gradient.x * correction);
-  Eigen::VectorXd v_new = v_star - (dt_ / rho_) * (op.gradient.y * correction);
+  Eigen::VectorXd u_new = u_star - (dt_ / rho_) * (op.gradient().x * correction);
+  Eigen::VectorXd v_new = v_star - (dt_ / rho_) * (op.gradient().y * correction);
   boundary.apply_velocity(u_new, v_new);
   const Eigen::VectorXd divergence = (op.divergence.x * u_new + op.divergence.y * v_new).cwiseProduct(fluid);
   max_divergence_ = divergence.cwiseAbs().maxCoeff() * l_ref_ / u_ref_;

@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
     R.setFromTriplets(select.begin(), select.end());
     const SparseMatrix B = bc.velocity_prolongation() * R;
     const SparseMatrix& P = bc.pressure_prolongation();
-    const SparseMatrix DG = bc.unknown_rows() * (ops.divergence.x * B * ops.gradient.x * P +
-                                                 ops.divergence.y * B * ops.gradient.y * P);
+    const SparseMatrix DG = bc.unknown_rows() * (ops.divergence.x * B * ops.gradient().x * P +
+                                                 ops.divergence.y * B * ops.gradient().y * P);
     Eigen::saveMarket(system.A, out + "_A.mtx");
     Eigen::saveMarket(DG, out + "_DG.mtx");
     std::ofstream points(out + "_points.csv");
