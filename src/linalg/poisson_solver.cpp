@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -193,12 +194,16 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     shift_ = Eigen::VectorXd::Ones(A_.rows());
     left_null_ /= left_null_.dot(shift_);  // y.z = 1
   }
+  n_ = A_.rows();
+  split_ = petsc != nullptr ? RowSplit(n_) : RowSplit::whole(n_);
+  residual_rows_ = Eigen::SparseMatrix<double, Eigen::RowMajor>(A_).middleRows(split_.first(), split_.size());
+  A_ = Matrix();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void PoissonSolver::set_compatibility_shift(Eigen::VectorXd z) {
   if (!singular()) return;
-  if (z.size() != A_.rows()) throw std::invalid_argument("pressure solver: compatibility shift size");
+  if (z.size() != n_) throw std::invalid_argument("pressure solver: compatibility shift size");
   const double yz = left_null_.dot(z);
   if (!(std::abs(yz) > 0)) throw std::invalid_argument("pressure solver: compatibility shift orthogonal to the null vector");
   left_null_ /= yz;
@@ -226,7 +231,8 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
   if (row_pinned_) system_b[pinned_] = 0.0;
   stats.iterations = impl_->solve(system_b, q);
   if (singular()) q.array() -= mean_weights_.dot(q);
-  stats.residual = (A_ * q - b).norm() / b.norm();
+  const Eigen::VectorXd r = residual_rows_ * q - b.segment(split_.first(), split_.size());
+  stats.residual = std::sqrt(split_.sum(r.squaredNorm())) / b.norm();
   if (!q.allFinite()) throw std::runtime_error("pressure solver: non-finite solution");
   return stats;
 }

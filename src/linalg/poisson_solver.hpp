@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "linalg/row_split.hpp"
 #include "linalg/solver_options.hpp"
 
 namespace eisph {
@@ -77,7 +78,13 @@ class PoissonSolver {
   bool singular() const { return mean_weights_.size() > 0; }
 
  private:
-  Matrix A_;
+  Matrix A_;       // during set-up only (freed at its end: the backend holds its own copy)
+  Eigen::Index n_ = 0;  // unknowns
+  // The residual's rows: A's rows of this rank's block of the unknowns
+  // (PETSc's layout with a PETSc solver, all of them with Eigen's), so that
+  // each rank checks its share and one sum gives |A q - b|.
+  RowSplit split_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> residual_rows_;
   Matrix lagged_;  // cg: A - A_s, applied to the previous solution
   Eigen::VectorXd mean_weights_, left_null_, shift_;
   int pinned_ = -1;         // the unknown whose row is pinned (singular A)
