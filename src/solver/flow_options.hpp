@@ -99,6 +99,12 @@ inline constexpr double transient_default_momentum_tolerance = 1e-5;
 // lisph's BiCGSTAB pressure solve, relative residual, when solver.tolerance is not in the file.
 inline constexpr double lisph_default_pressure_tolerance = 1e-8;
 inline constexpr double steady_default_momentum_tolerance = 1e-3;
+// The iterative pressure solvers' relative residual when solver.tolerance is
+// not given: transient runs need the projection's increment accurately; the
+// steady mode's fixed point (q = 0) does not depend on it (README, "Linear
+// algebra on PETSc"), so its pseudo-time steps solve loosely.
+inline constexpr double transient_default_pressure_tolerance = 1e-10;
+inline constexpr double steady_default_pressure_tolerance = 1e-4;
 inline constexpr int steady_default_max_steps = 20000;
 inline constexpr double mesh_default_pressure_stabilisation = 0.5;
 
@@ -162,7 +168,9 @@ struct MethodOptions {
   PressureGradient pressure_gradient = PressureGradient::difference;
   // stabilised: tau = pressure_stabilisation * min(0.4 h/U, 0.125 h^2/nu), in (0, 1]
   double pressure_stabilisation = lattice_default_pressure_stabilisation;  // mesh cases: mesh_default_...
-  double tolerance = 1e-10;   // relative residual for iterative solvers, in (0, 1)
+  // relative residual of the iterative pressure solvers, in (0, 1); not in the
+  // file: 1e-10 (transient), 1e-4 (steady)
+  double tolerance = transient_default_pressure_tolerance;
   // pressure_solver = amg, gamg, mumps: PETSc options (e.g. "-ksp_type bcgs"),
   // read by PETSc with the prefix -pressure_ (linalg/solver_options.hpp)
   std::string petsc_options;
