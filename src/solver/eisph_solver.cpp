@@ -35,7 +35,6 @@ ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
   return options;
 }
 
-
 // A particle's share of the step's products: its row's entries (the
 // operators share the pattern of L; an empty row, a dummy's say, weighs 1).
 std::vector<double> row_weights(const SparseMatrix& laplacian) {
