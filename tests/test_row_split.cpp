@@ -65,6 +65,34 @@ TEST(RowSplit, BalancedBlocksCarryEqualWeights) {
   EXPECT_THROW(RowSplit::balanced({1.0, -1.0}), std::invalid_argument);
 }
 
+// A split that follows another: rows i go with parent rows parent_row[i]
+// (every third particle a pressure unknown, say), so each rank owns exactly
+// the rows whose parent row is in its parent block, and the blocks are
+// contiguous and cover every row once.
+TEST(RowSplit, FollowingBlocksBelongToTheParentBlocks) {
+  petsc_require();
+  std::vector<double> weights(3000, 1.0);
+  for (std::size_t a = 0; a < 2000; ++a) weights[a] = 26.0;
+  const RowSplit parent = RowSplit::balanced(weights);
+  std::vector<int> parent_row;
+  for (int a = 1; a < 3000; a += 3) parent_row.push_back(a);
+  const RowSplit split = RowSplit::following(parent, parent_row);
+  EXPECT_EQ(split.rows(), static_cast<Eigen::Index>(parent_row.size()));
+  EXPECT_EQ(split.distributed(), parent.distributed());
+  for (Eigen::Index i = 0; i < split.rows(); ++i) {
+    const int a = parent_row[static_cast<std::size_t>(i)];
+    const bool mine = i >= split.first() && i < split.end();
+    ASSERT_EQ(mine, a >= parent.first() && a < parent.end()) << "row " << i << ", parent row " << a;
+  }
+  EXPECT_EQ(split.sum(static_cast<double>(split.size())), static_cast<double>(parent_row.size()));
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(split.rows(), -1.0);
+  for (Eigen::Index i = split.first(); i < split.end(); ++i) x[i] = static_cast<double>(i);
+  split.gather(x);
+  for (Eigen::Index i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], static_cast<double>(i));
+  EXPECT_THROW(RowSplit::following(parent, {5, 4}), std::invalid_argument);     // not increasing
+  EXPECT_THROW(RowSplit::following(parent, {0, 3000}), std::invalid_argument);  // outside the parent
+}
+
 TEST(RowSplit, GatherSumAndMaxGiveEveryRankTheWholeResult) {
   petsc_require();
   const Eigen::Index n = 1001;

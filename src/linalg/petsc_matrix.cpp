@@ -10,13 +10,17 @@
 
 namespace eisph {
 
-PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A) {
+PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A, const RowSplit& layout)
+    : PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor>(A), layout) {}
+
+PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const RowSplit& layout) {
   petsc_require();
   if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
+  if (layout.rows() != 0 && layout.rows() != A.rows()) throw std::invalid_argument("PetscMatrix: the layout's size");
   const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt> rows = A;  // CSR with PETSc's index type
   rows_ = static_cast<PetscInt>(rows.rows());
   try {
-    fill(rows);
+    fill(rows, layout);
   } catch (...) {
     if (mat_ != nullptr) MatDestroy(&mat_);  // the destructor does not run after a constructor throws
     throw;
@@ -71,9 +75,10 @@ void PetscMatrix::copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, P
   petsc_check(MatSetOption(mat_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
 }
 
-void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows) {
+void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows, const RowSplit& layout) {
   petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");
-  petsc_check(MatSetSizes(mat_, PETSC_DECIDE, PETSC_DECIDE, rows_, rows_), "MatSetSizes");
+  const PetscInt local = layout.rows() != 0 && process_count() > 1 ? static_cast<PetscInt>(layout.size()) : PETSC_DECIDE;
+  petsc_check(MatSetSizes(mat_, local, local, rows_, rows_), "MatSetSizes");
   petsc_check(MatSetType(mat_, MATAIJ), "MatSetType");
   PetscLayout row_layout = nullptr, column_layout = nullptr;  // the owned rows, before preallocation
   petsc_check(MatGetLayouts(mat_, &row_layout, &column_layout), "MatGetLayouts");

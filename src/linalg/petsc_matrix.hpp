@@ -1,13 +1,16 @@
 // PETSc matrices and vectors made from Eigen's, owned (RAII).
 //
 // PetscMatrix: an AIJ matrix (MATAIJ: SeqAIJ on one rank, MPIAIJ on several)
-// of a square Eigen sparse matrix, preallocated exactly from its row lengths
+// of a square Eigen sparse matrix, its rows split over the ranks by a given
+// RowSplit (linalg/row_split.hpp) or by PETSc's default, and its columns the
+// same way; preallocated exactly from its row lengths
 // (split into the diagonal and off-diagonal blocks of the rank's rows, as
 // MPIAIJ wants) and filled with one MatSetValues per row; set_values refills
 // it with new values in the same pattern, written straight into PETSc's
 // storage (the .cpp says how). Each rank inserts
-// the rows it owns (MatGetOwnershipRange), so with a replicated Eigen matrix
-// the same code makes the distributed one; on one rank it owns every row.
+// the rows it owns (MatGetOwnershipRange) and reads no other row of the Eigen
+// matrix, which may hold the rank's rows alone (the others empty) or be
+// replicated; on one rank it owns every row.
 //
 // PetscVector: a vector with the matrix's row layout (MatCreateVecs), filled
 // from an Eigen vector over the rank's rows and copied back whole: on several
@@ -22,11 +25,15 @@
 #include <Eigen/SparseCore>
 #include <petscmat.h>
 
+#include "linalg/row_split.hpp"
+
 namespace eisph {
 
 class PetscMatrix {
  public:
-  explicit PetscMatrix(const Eigen::SparseMatrix<double>& A);
+  // layout: the rows each rank owns (a split of A.rows(); default PETSc's).
+  explicit PetscMatrix(const Eigen::SparseMatrix<double>& A, const RowSplit& layout = {});
+  explicit PetscMatrix(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const RowSplit& layout = {});
   // From compressed rows (a compressed row-major A, columns sorted in each
   // row), for a matrix made anew every step (lisph's pressure matrix): on one
   // rank the Mat uses A's arrays, which it keeps (MatCreateSeqAIJWithArrays,
@@ -48,7 +55,7 @@ class PetscMatrix {
   PetscInt rows() const { return rows_; }
 
  private:
-  void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
+  void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows, const RowSplit& layout);
   void copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
   std::pair<Mat, Mat> blocks() const;  // the rank's diagonal and off-diagonal SeqAIJ blocks (one rank: the Mat, none)
 

@@ -11,6 +11,7 @@
 
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
+#include "linalg/petsc_session.hpp"
 
 namespace eisph {
 
@@ -76,8 +77,9 @@ class KrylovBackend final : public PoissonSolverBackend {
 // diagonal, and the Laplacian's is negative.
 class PetscBackend final : public PoissonSolverBackend {
  public:
-  PetscBackend(const Matrix& M, const PoissonSolverOptions& options, const PetscNullSpace& null_space = {})
-      : matrix_(Matrix(-M)), krylov_(matrix_, options, null_space) {}
+  PetscBackend(const Matrix& M, const RowSplit& layout, const PoissonSolverOptions& options,
+               const PetscNullSpace& null_space = {})
+      : matrix_(Matrix(-M), layout), krylov_(matrix_, options, null_space) {}
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override { return krylov_.solve(-b, q); }
   // x with M^T x = b.
   Eigen::VectorXd solve_transpose(const Eigen::VectorXd& b) {
@@ -108,9 +110,9 @@ Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
 
 // The same y by a PETSc solve of (-A^T with row k pinned) y = e_k (the
 // pinned row's sign kept positive for AMG), to 1e-2 of the tolerance.
-Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, PoissonSolverOptions options) {
+Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, const RowSplit& layout, PoissonSolverOptions options) {
   options.tolerance = std::max(1e-14, 1e-2 * options.tolerance);
-  const PetscMatrix pinned(pin_row(Matrix(-Matrix(A.transpose())), k));
+  const PetscMatrix pinned(pin_row(Matrix(-Matrix(A.transpose())), k), layout);
   PetscKrylov krylov(pinned, options);
   Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
   e[k] = 1.0;
@@ -125,10 +127,16 @@ Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, PoissonSolverOpti
 
 }  // namespace
 
-PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& settings, Eigen::VectorXd mean_weights)
+PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& settings, Eigen::VectorXd mean_weights,
+                             const RowSplit& rows)
     : A_(std::move(A)), mean_weights_(std::move(mean_weights)) {
   const auto start = std::chrono::steady_clock::now();
   if (A_.rows() != A_.cols() || A_.rows() == 0) throw std::invalid_argument("pressure solver: A must be square");
+  if (rows.rows() != 0 && rows.rows() != A_.rows()) throw std::invalid_argument("pressure solver: the row split's size");
+  const bool petsc_kind = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg ||
+                          settings.kind == PressureSolver::mumps;
+  if (petsc_kind) petsc_require();  // before PETSc's split is asked for
+  split_ = !petsc_kind ? RowSplit::whole(A_.rows()) : rows.rows() != 0 ? rows : RowSplit(A_.rows());
   const bool is_cg = settings.kind == PressureSolver::cg;
   // amg and gamg take the singular matrix with PETSc's null spaces; the rest pin a row.
   const bool null_spaces = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg;
@@ -147,7 +155,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
     row_pinned_ = !is_cg && !null_spaces;
     if (row_pinned_) system = pin_row(A_, pinned_);
-    if (null_spaces) left_null_ = petsc_left_null_vector(A_, pinned_, settings);  // before the solver that takes it
+    if (null_spaces) left_null_ = petsc_left_null_vector(A_, pinned_, split_, settings);  // before the solver that takes it
   }
   DirectBackend* direct = nullptr;
   PetscBackend* petsc = nullptr;
@@ -166,7 +174,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
       PetscNullSpace null_space;
       null_space.constant = null_spaces && singular();
       null_space.left = left_null_;
-      auto backend = std::make_unique<PetscBackend>(system, settings, null_space);
+      auto backend = std::make_unique<PetscBackend>(system, split_, settings, null_space);
       petsc = backend.get();
       impl_ = std::move(backend);
       break;
@@ -195,7 +203,6 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     left_null_ /= left_null_.dot(shift_);  // y.z = 1
   }
   n_ = A_.rows();
-  split_ = petsc != nullptr ? RowSplit(n_) : RowSplit::whole(n_);
   residual_rows_ = Eigen::SparseMatrix<double, Eigen::RowMajor>(A_).middleRows(split_.first(), split_.size());
   A_ = Matrix();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -62,7 +62,10 @@ class PoissonSolver {
   // A_s: the symmetric part used by cg (ignored by the others).
   // mean_weights: empty when A is nonsingular (a pressure boundary exists);
   // otherwise the weights of the zero-mean condition (sum to 1).
-  PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& options, Eigen::VectorXd mean_weights);
+  // rows: with a PETSc solver, the unknowns each rank owns (default PETSc's
+  // split); the Eigen solvers own every row.
+  PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& options, Eigen::VectorXd mean_weights,
+                const RowSplit& rows = {});
   ~PoissonSolver();
   PoissonSolver(PoissonSolver&&) noexcept;
   PoissonSolver& operator=(PoissonSolver&&) noexcept;
@@ -81,7 +84,7 @@ class PoissonSolver {
   Matrix A_;       // during set-up only (freed at its end: the backend holds its own copy)
   Eigen::Index n_ = 0;  // unknowns
   // The residual's rows: A's rows of this rank's block of the unknowns
-  // (PETSc's layout with a PETSc solver, all of them with Eigen's), so that
+  // (the given split or PETSc's with a PETSc solver, all of them with Eigen's), so that
   // each rank checks its share and one sum gives |A q - b|.
   RowSplit split_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> residual_rows_;

@@ -1,5 +1,6 @@
 #include "linalg/row_split.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -68,6 +69,31 @@ RowSplit RowSplit::balanced(const std::vector<double>& weights) {
   for (std::size_t k = 0; k < split.counts_.size(); ++k) {
     split.offsets_[k] = starts[k];
     split.counts_[k] = starts[k + 1] - starts[k];
+  }
+  const auto rank = static_cast<std::size_t>(process_rank());
+  split.first_ = split.offsets_[rank];
+  split.end_ = split.first_ + split.counts_[rank];
+  return split;
+}
+
+RowSplit RowSplit::following(const RowSplit& parent, const std::vector<int>& parent_row) {
+  RowSplit split = whole(static_cast<Eigen::Index>(parent_row.size()));
+  if (parent_row.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::invalid_argument("RowSplit: row count out of range");
+  for (std::size_t i = 0; i < parent_row.size(); ++i)
+    if (parent_row[i] < 0 || parent_row[i] >= parent.rows() || (i > 0 && parent_row[i] <= parent_row[i - 1]))
+      throw std::invalid_argument("RowSplit::following: the parent rows must be increasing and within the parent");
+  if (!parent.distributed()) return split;
+  // The rows before each parent block's start, the same on every rank.
+  const auto rows_before = [&](int parent_first) {
+    return static_cast<int>(std::lower_bound(parent_row.begin(), parent_row.end(), parent_first) - parent_row.begin());
+  };
+  const std::size_t ranks = parent.counts_.size();
+  split.counts_.resize(ranks);
+  split.offsets_.resize(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    split.offsets_[r] = rows_before(parent.offsets_[r]);
+    split.counts_[r] = rows_before(parent.offsets_[r] + parent.counts_[r]) - split.offsets_[r];
   }
   const auto rank = static_cast<std::size_t>(process_rank());
   split.first_ = split.offsets_[rank];

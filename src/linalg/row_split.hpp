@@ -32,6 +32,12 @@ class RowSplit {
   // rank r's block starts at the first row whose preceding weights reach
   // r / size of the total.
   static RowSplit balanced(const std::vector<double>& weights);
+  // The blocks of rows that follow another split's: row i goes with the
+  // parent row parent_row[i] (increasing), so rank r owns the rows whose
+  // parent rows are in its parent block. The pressure unknowns and the
+  // momentum particles follow the particles this way, so that a rank's rows
+  // of every matrix and vector belong to its own particles.
+  static RowSplit following(const RowSplit& parent, const std::vector<int>& parent_row);
 
   Eigen::Index rows() const { return rows_; }    // global
   Eigen::Index first() const { return first_; }  // this rank's block [first, end)

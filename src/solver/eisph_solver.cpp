@@ -13,7 +13,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
-                                  const ParticleSet& particles, const MethodOptions& settings) {
+                                  const ParticleSet& particles, const MethodOptions& settings,
+                                  const RowSplit& particle_split) {
   PressureSystem system = fold_pressure_system(laplacian, boundary, particles);
   PoissonSolverOptions options;  // the case file's [solver] keys, in linalg's terms
   options.kind = settings.pressure_solver;
@@ -22,7 +23,8 @@ PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryC
   options.petsc_options = settings.petsc_options;
   // Without an outlet the domain is closed and p is fixed up to a constant
   // (mean_weights set); an outlet makes A nonsingular (mean_weights empty).
-  return PoissonSolver(std::move(system.A), std::move(system.A_s), options, std::move(system.mean_weights));
+  return PoissonSolver(std::move(system.A), std::move(system.A_s), options, std::move(system.mean_weights),
+                       RowSplit::following(particle_split, boundary.unknown_particles()));
 }
 
 ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
@@ -68,11 +70,11 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
       particles_(std::move(particles)),
       kernel_(options.kernel.h_over_dx * particles_.dx),
       operators_(operators_without_pairs(particles_, options)),
+      particle_split_(RowSplit::balanced(row_weights(laplacian_))),
       boundary_(particles_, options.solver.dummy_velocity, options.solver.outlet_pressure, kernel_.h(),
                 options.solver.wall_pressure),
-      poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver)),
+      poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver, particle_split_)),
       cfl_step_(particles_, options.reference.velocity, cfl_options(options)),
-      particle_split_(RowSplit::balanced(row_weights(laplacian_))),
       u_ref_(options.reference.velocity),
       l_ref_(options.reference.length),
       rho_(options.fluid.rho),
@@ -132,7 +134,8 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
   fluid_rows_ = Eigen::VectorXd::Ones(wall_rows_.size()) - wall_rows_;
   if (options.solver.projection == ProjectionScheme::stabilised) tau_ = options.solver.pressure_stabilisation * t_ref_;
   if (options.solver.momentum == MomentumScheme::semi_implicit)
-    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(options.solver));
+    momentum_ = std::make_unique<ImplicitMomentum>(laplacian_, divergence_, boundary_, momentum_options(options.solver),
+                                                   RowSplit::following(particle_split_, boundary_.momentum_particles()));
   if (options.time.mode == TimeMode::steady && options.time.anderson_depth > 0) {
     // Unknowns scaled by U_ref (velocities) and rho U_ref^2 (pressures).
     const auto m = static_cast<Eigen::Index>(boundary_.momentum_particles().size());

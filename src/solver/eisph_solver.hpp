@@ -125,12 +125,14 @@ class EisphSolver final : public FlowSolver {
   const VectorOperator& divergence_ = operators_.divergence;  // D (eq. 17)
   const VectorOperator& gradient_ = operators_.gradient();      // G (difference form, or the paper's eq. 16)
   const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
+  // This rank's block of the particles (several MPI ranks); the pressure
+  // unknowns' and the momentum particles' blocks follow it.
+  RowSplit particle_split_;
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                              // A = S L P, fixed
   std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"
   std::unique_ptr<AndersonAcceleration> anderson_;     // steady mode
   ConvectiveTimeStep cfl_step_;                        // time.step = "cfl"
-  RowSplit particle_split_;                            // this rank's block of the particles (several MPI ranks)
   // Spinning bodies (geometry.body[k].angular_velocity): their wall
   // particles, offsets from the centre, translation and omega(t); at each
   // step the wall particles hold the surface velocity at the new time level.

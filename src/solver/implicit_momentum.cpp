@@ -8,6 +8,7 @@
 
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
+#include "linalg/petsc_session.hpp"
 
 namespace eisph {
 
@@ -35,19 +36,23 @@ PetscSolverSettings petsc_settings(const MomentumSolverOptions& options) {
 }  // namespace
 
 ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
-                                   const BoundaryConditions& boundary, MomentumSolverOptions options)
+                                   const BoundaryConditions& boundary, MomentumSolverOptions options,
+                                   const RowSplit& unknowns)
     : laplacian_(laplacian),
       divergence_(divergence),
       boundary_(boundary),
       options_(options),
       momentum_(boundary.momentum_particles()),
-      split_(options.kind == MomentumSolver::petsc ? RowSplit(static_cast<Eigen::Index>(momentum_.size()))
-                                                    : RowSplit::whole(static_cast<Eigen::Index>(momentum_.size()))),
+      split_(options.kind != MomentumSolver::petsc ? RowSplit::whole(static_cast<Eigen::Index>(momentum_.size()))
+             : unknowns.rows() != 0 ? unknowns
+                                    : (petsc_require(), RowSplit(static_cast<Eigen::Index>(momentum_.size())))),
       K_(laplacian),
       krylov_(std::make_unique<Krylov>()) {
   if (!laplacian.isCompressed() || !divergence.x.isCompressed() || !divergence.y.isCompressed() ||
       !same_pattern(laplacian, divergence.x) || !same_pattern(laplacian, divergence.y))
     throw std::logic_error("implicit momentum: L, Dx and Dy must share one compressed pattern");
+  if (unknowns.rows() != 0 && unknowns.rows() != static_cast<Eigen::Index>(momentum_.size()))
+    throw std::invalid_argument("implicit momentum: the unknowns' split has the wrong size");
   const SparseMatrix& E = boundary.velocity_prolongation();
   const Eigen::Index n = K_.rows();
   K_diagonal_.assign(static_cast<std::size_t>(n), -1);
@@ -129,7 +134,7 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
     if (krylov_->petsc) {
       krylov_->petsc_matrix->set_values(A_);  // the next solve rebuilds the preconditioner
     } else {
-      krylov_->petsc_matrix = std::make_unique<PetscMatrix>(A_);
+      krylov_->petsc_matrix = std::make_unique<PetscMatrix>(A_, split_);
       krylov_->petsc = std::make_unique<PetscKrylov>(*krylov_->petsc_matrix, petsc_settings(options_));
     }
     return;

@@ -29,8 +29,8 @@
 // (right preconditioning).
 //
 // On several MPI ranks (kind = petsc; app/parallel_run.hpp) each rank
-// assembles and solves its block of the unknowns' rows (linalg/row_split.hpp,
-// the PETSc matrix's own row layout): K's values at those unknowns' rows, A's
+// assembles and solves its block of the unknowns' rows (linalg/row_split.hpp;
+// the PETSc matrix's row layout is the same split): K's values at those unknowns' rows, A's
 // values in those rows, the right-hand side and the initial residual there;
 // the correction comes back whole, and the residual norms are reduced over
 // the ranks. So the assembly's work is shared out, and every rank ends with
@@ -66,8 +66,10 @@ struct MomentumSolveStats {
 
 class ImplicitMomentum {
  public:
+  // unknowns: with kind = petsc, the momentum particles each rank owns
+  // (default PETSc's split); Eigen's solver owns every row.
   ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
-                   const BoundaryConditions& boundary, MomentumSolverOptions options);
+                   const BoundaryConditions& boundary, MomentumSolverOptions options, const RowSplit& unknowns = {});
   ~ImplicitMomentum();
   ImplicitMomentum(const ImplicitMomentum&) = delete;
   ImplicitMomentum& operator=(const ImplicitMomentum&) = delete;
