@@ -103,7 +103,7 @@ if(EISPH_BUILD_TESTS)
   foreach(ranks 2 3)
     add_test(NAME MpiRanks${ranks}.PetscSolvers
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:eisph_tests>
-                     --gtest_filter=PetscPressure.*:PetscCavityRun.*:RowSplit.*)
+                     --gtest_filter=PetscPressure.*:PetscCavityRun.*:RowSplit.*:OperatorRows.*)
     set_tests_properties(MpiRanks${ranks}.PetscSolvers PROPERTIES ENVIRONMENT "${EISPH_MPI_ENV}" TIMEOUT 900 RUN_SERIAL TRUE)
   endforeach()
   add_test(NAME MpiRun.MatchesOneRank

@@ -26,7 +26,7 @@ cmake --build build-sanitize -j"$(nproc)" --target eisph_tests eisph
 # (lisph's default pressure solve is PETSc's amg: its tests, and any test that
 # makes a lisph solver, start PETSc; RowSplit: the row split starts PETSc;
 # Mpi*: the multi-rank tests, under mpirun)
-petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi|RowSplit\.|BodyForceEvaluation\.LagrangianSolversRefuseAFieldForce)'
+petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi|RowSplit\.|OperatorRows\.|BodyForceEvaluation\.LagrangianSolversRefuseAFieldForce)'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"

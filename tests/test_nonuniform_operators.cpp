@@ -1,6 +1,8 @@
 // The operators on non-uniform distributions: the pair smoothing length
 // h_ab = (h_a + h_b)/2, the volumes of eq. 23, V_a = 1/sum_b W_ab, and the
-// kernel gradient correction.
+// kernel gradient correction; and the same operators built by rows (one MPI
+// rank's block of the particles: OperatorRows, run serially and on 2 and 3
+// ranks by CTest's MpiRanks<N>.PetscSolvers).
 //
 // The non-uniform set is a graded tensor lattice of [0, 1]^2: node i sits at
 // x(xi_i), xi_i = (i + 1/2)/n, with x(xi) = xi - A sin(2 pi xi)/(2 pi), so the
@@ -22,6 +24,8 @@
 
 #include "case/case_config.hpp"
 #include "kernel/quartic_kernel.hpp"
+#include "linalg/petsc_session.hpp"
+#include "linalg/row_split.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/momentum_exchange.hpp"
 #include "operators/operator_set.hpp"
@@ -310,6 +314,103 @@ TEST(MomentumExchange, InternalPartVanishesForAntisymmetricPairTermsOnly) {
               g.internal / g.net, l.internal / l.net, gc.internal / gc.net, lc.internal / lc.net);
   EXPECT_GT(std::abs(gc.internal), 1e-4 * std::abs(gc.net));
   EXPECT_GT(std::abs(lc.internal), 1e-4 * std::abs(lc.net));
+}
+
+// The graded set jittered by up to 0.25 of the spacing (irregular supports,
+// like a mesh's), for the operators by rows below.
+ParticleSet jittered_graded_lattice(int n) {
+  ParticleSet p = graded_lattice(n, 0.3);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    p.x[a] += 0.25 * p.spacing[a] * unit(random);
+    p.y[a] += 0.25 * p.spacing[a] * unit(random);
+  }
+  return p;
+}
+
+// A search of rows [first, end) gives those rows of the whole search, entry
+// for entry, and leaves the others empty; count_neighbours gives every row's
+// length without storing the pairs.
+TEST(OperatorRows, SearchByRowsGivesTheWholeSearchsRows) {
+  const ParticleSet p = jittered_graded_lattice(20);
+  const NeighbourPairs whole = find_neighbour_pairs(p, h_over_dx);
+  const std::vector<int> counts = count_neighbours(p, h_over_dx);
+  ASSERT_EQ(counts.size(), p.size());
+  for (std::size_t a = 0; a < p.size(); ++a)
+    ASSERT_EQ(static_cast<std::size_t>(counts[a]), whole.offset[a + 1] - whole.offset[a]) << "particle " << a;
+  const std::size_t first = p.size() / 3, end = 2 * p.size() / 3;
+  const NeighbourPairs rows = find_neighbour_pairs(p, h_over_dx, first, end);
+  ASSERT_EQ(rows.rows(), p.size());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const std::size_t length = rows.offset[a + 1] - rows.offset[a];
+    EXPECT_EQ(rows.searched(a), a >= first && a < end);
+    if (!rows.searched(a)) {
+      ASSERT_EQ(length, 0u) << "particle " << a;
+      continue;
+    }
+    ASSERT_EQ(length, whole.offset[a + 1] - whole.offset[a]) << "particle " << a;
+    for (std::size_t i = 0; i < length; ++i) {
+      const std::size_t k = rows.offset[a] + i, K = whole.offset[a] + i;
+      ASSERT_EQ(rows.neighbour[k], whole.neighbour[K]);
+      ASSERT_EQ(rows.w[k], whole.w[K]);
+      ASSERT_EQ(rows.gx[k], whole.gx[K]);
+      ASSERT_EQ(rows.gy[k], whole.gy[K]);
+      ASSERT_EQ(rows.h[k], whole.h[K]);
+    }
+  }
+  EXPECT_THROW(find_neighbour_pairs(p, h_over_dx, 5, p.size() + 1), std::invalid_argument);
+}
+
+// The operators built by rows, on each rank its block of a split balanced
+// by the rows' entries: the eq. 23 volumes (computed by blocks, gathered),
+// and each of this rank's rows of L (quadratic correction), D (gradient
+// correction) and the symmetric G equal to the whole build's bit for bit,
+// every other row empty; the pair and uncorrected-row counts are the whole
+// set's. On one rank the split is the whole set and the build is the whole one.
+TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
+  petsc_require();
+  const ParticleSet particles = jittered_graded_lattice(20);
+  OperatorOptions kernel;
+  kernel.h_over_dx = h_over_dx;
+  kernel.gradient_correction = GradientCorrection::linear;
+  kernel.laplacian_correction = LaplacianCorrection::quadratic;
+  ParticleSet whole_set = particles, row_set = particles;
+  const SphOperators whole = build_sph_operators(whole_set, kernel, PressureGradient::symmetric);
+  const std::vector<int> counts = count_neighbours(particles, h_over_dx);
+  std::vector<double> weights(particles.size(), 1.0);
+  for (std::size_t a = 0; a < particles.size(); ++a)
+    if (carries_equations(particles.kind[a])) weights[a] += 1.0 + counts[a];
+  const RowSplit split = RowSplit::balanced(weights);
+  EXPECT_EQ(split.distributed(), process_count() > 1);
+  const SphOperators rows = build_sph_operators(row_set, kernel, PressureGradient::symmetric,
+                                                VolumeRule::kernel_sum_if_non_uniform, split);
+  EXPECT_EQ(rows.pair_count, whole.pair_count);
+  EXPECT_EQ(rows.uncorrected_rows, whole.uncorrected_rows);
+  for (std::size_t a = 0; a < particles.size(); ++a) ASSERT_EQ(row_set.volume[a], whole_set.volume[a]) << "particle " << a;
+  const std::pair<const SparseMatrix*, const SparseMatrix*> operators[] = {
+      {&rows.laplacian, &whole.laplacian},
+      {&rows.divergence.x, &whole.divergence.x},
+      {&rows.divergence.y, &whole.divergence.y},
+      {&rows.symmetric_gradient.x, &whole.symmetric_gradient.x},
+      {&rows.symmetric_gradient.y, &whole.symmetric_gradient.y}};
+  for (const auto& [mine, reference] : operators) {
+    ASSERT_EQ(mine->rows(), reference->rows());
+    for (Eigen::Index a = 0; a < mine->rows(); ++a) {
+      const bool owned = a >= split.first() && a < split.end();
+      const Eigen::Index length = mine->outerIndexPtr()[a + 1] - mine->outerIndexPtr()[a];
+      if (!owned) {
+        ASSERT_EQ(length, 0) << "row " << a << " is another rank's";
+        continue;
+      }
+      ASSERT_EQ(length, reference->outerIndexPtr()[a + 1] - reference->outerIndexPtr()[a]) << "row " << a;
+      for (Eigen::Index i = 0; i < length; ++i) {
+        ASSERT_EQ(mine->innerIndexPtr()[mine->outerIndexPtr()[a] + i], reference->innerIndexPtr()[reference->outerIndexPtr()[a] + i]);
+        ASSERT_EQ(mine->valuePtr()[mine->outerIndexPtr()[a] + i], reference->valuePtr()[reference->outerIndexPtr()[a] + i])
+            << "row " << a;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -18,10 +18,12 @@
 
 #include "app/case_flow_options.hpp"
 #include "app/case_particles.hpp"
+#include "app/parallel_run.hpp"
 #include "boundary/boundary_conditions.hpp"
 #include "case/case_reader.hpp"
 #include "geometry/cavity.hpp"
 #include "kernel/quartic_kernel.hpp"
+#include "linalg/petsc_session.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "operators/sph_operators.hpp"
@@ -224,7 +226,10 @@ TEST_F(PetscCavityRun, AmgReachesTheDirectSteadyState) {
   std::vector<Eigen::VectorXd> u_line, v_line;
   std::vector<long> steps;
   for (const char* kind : {"direct", "amg"}) {
-    const CaseConfig c = read_case(file, {std::string("solver.pressure_solver=") + kind});
+    // On several ranks (MpiRanks<N>) the run's mapping onto distributed
+    // solvers, as the app makes it: direct -> mumps, bicgstab -> petsc.
+    CaseConfig c = read_case(file, {std::string("solver.pressure_solver=") + kind});
+    distribute_linear_solvers(c, process_count());
     EisphSolver solver(flow_options_from(c), make_case_particles(c));
     StepResult r;
     do r = solver.step();
@@ -255,6 +260,10 @@ TEST_F(PetscCavityRun, AmgReachesTheDirectSteadyState) {
 // same algorithm); bound 1e-10 U. A misspelt
 // momentum option is refused at the first step, naming it.
 TEST_F(PetscCavityRun, MomentumThroughKspMatchesEigen) {
+  // Eigen's BiCGSTAB runs on one rank only (the operators are built by rows on
+  // several); the distributed momentum solve against the serial one is
+  // tests/mpi_runs_match.py's (MpiRun.MatchesOneRank).
+  if (process_count() > 1) GTEST_SKIP() << "Eigen's solver is serial";
   const auto file = write_file("cavity.toml", "[cavity]\nn = 20\n[fluid]\nnu = 0.01\n[solver]\nmomentum_tolerance = 1e-10\n");
   std::vector<FlowState> states;
   std::vector<long> iterations;

@@ -350,8 +350,10 @@ class CaseRun {
     });
     const double wall = progress.elapsed_seconds();
     analyse_shedding(progress);
-    on_writing_rank(writes_, [&] { write_summary(final_state, wall); });
-    if (const std::string closing = solver_.record(steps_taken()).closing_line; !closing.empty()) progress.message(closing);
+    // The method's record on every rank: its sums over the particles are collective.
+    const MethodRecord method_record = solver_.record(steps_taken());
+    on_writing_rank(writes_, [&] { write_summary(final_state, wall, method_record); });
+    if (!method_record.closing_line.empty()) progress.message(method_record.closing_line);
     progress.message(fmt::format("eisph: {} after {} steps, t = {:.6g} s, {:.1f} s wall ({:.3g} ms/step); outputs in {}",
                                  record_.status, final_state.step, final_state.time, wall,
                                  1e3 * solver_.phase_times().total() / steps_taken(),
@@ -634,7 +636,7 @@ class CaseRun {
     for (auto& probe : probes_) write_profile_csv(out_ / "profiles" / (probe.name + suffix + ".csv"), probe.sample(solver_, s));
   }
 
-  void write_summary(const FlowState& s, double wall_seconds) const {
+  void write_summary(const FlowState& s, double wall_seconds, const MethodRecord& method_record) const {
     const auto& particles = solver_.particles();
     const auto& times = solver_.phase_times();
     const double steps = steps_taken();
@@ -740,7 +742,7 @@ class CaseRun {
                                            "spread: their rms about the mean within the window, reported"},
                                   {"windows", windows}};
     }
-    summary.merge_patch(solver_.record(steps).summary);  // the method's own fields
+    summary.merge_patch(method_record.summary);  // the method's own fields
     summary["force_coefficients_scale"] = "F / (0.5 rho U_ref^2 L_ref), per unit depth";
     if (!shedding_.empty()) summary["shedding"] = shedding_;
     if (diagnostics_->has_open_boundaries())

@@ -318,11 +318,11 @@ void BoundaryConditions::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) 
 void BoundaryConditions::apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<true>(u, v); }
 
 PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
-                                    const ParticleSet& particles) {
+                                    const ParticleSet& particles, bool with_A_s) {
   const SparseMatrix rows = boundary.unknown_rows() * laplacian;
   PressureSystem system;
   system.A = (rows * boundary.pressure_prolongation()).pruned();
-  system.A_s = (rows * SparseMatrix(boundary.unknown_rows().transpose())).pruned();
+  if (with_A_s) system.A_s = (rows * SparseMatrix(boundary.unknown_rows().transpose())).pruned();
   if (boundary.has_outlet()) return system;  // the outlet fixes the level: A is nonsingular
   const auto& unknowns = boundary.unknown_particles();
   system.mean_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));

@@ -57,7 +57,8 @@ class BoundaryConditions;
 
 // The pressure Poisson matrix on the unknowns and what its solvers need:
 //   A = S L P       the dummies' columns folded onto the particles they depend on
-//   A_s = S L S^T   the couplings among unknowns alone (symmetric for equal volumes)
+//   A_s = S L S^T   the couplings among unknowns alone (symmetric for equal
+//                   volumes; only when asked for: the cg solver's)
 //   mean_weights    closed domains (no outlet) only: the volume-weighted fluid
 //                   indicator, summing to 1, that fixes p by zero mean; empty
 //                   when an outlet fixes the pressure level
@@ -65,8 +66,9 @@ struct PressureSystem {
   Eigen::SparseMatrix<double> A, A_s;
   Eigen::VectorXd mean_weights;
 };
+// L may hold some rows alone (one MPI rank's): A and A_s then hold those rows.
 PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
-                                    const ParticleSet& particles);
+                                    const ParticleSet& particles, bool with_A_s = true);
 
 class BoundaryConditions {
  public:

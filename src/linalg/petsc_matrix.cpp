@@ -52,6 +52,20 @@ PetscMatrix::PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, Compres
   }
 }
 
+PetscMatrix::PetscMatrix(const PetscMatrix& A, PinnedTranspose pinned) : rows_(A.rows_) {
+  if (pinned.row < 0 || pinned.row >= rows_) throw std::invalid_argument("PetscMatrix: the pinned row is out of range");
+  try {
+    petsc_check(MatTranspose(A.mat_, MAT_INITIAL_MATRIX, &mat_), "MatTranspose");
+    PetscInt first = 0, end = 0;
+    petsc_check(MatGetOwnershipRange(mat_, &first, &end), "MatGetOwnershipRange");
+    const bool mine = pinned.row >= first && pinned.row < end;  // the owner zeroes it
+    petsc_check(MatZeroRows(mat_, mine ? 1 : 0, &pinned.row, 1.0, nullptr, nullptr), "MatZeroRows");
+  } catch (...) {
+    if (mat_ != nullptr) MatDestroy(&mat_);
+    throw;
+  }
+}
+
 // Several ranks: each its own rows, copied in one call.
 void PetscMatrix::copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows) {
   petsc_check(MatCreate(PETSC_COMM_WORLD, &mat_), "MatCreate");

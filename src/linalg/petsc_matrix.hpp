@@ -41,6 +41,13 @@ class PetscMatrix {
   // (MatMPIAIJSetPreallocationCSR).
   struct CompressedRows {};
   PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, CompressedRows);
+  // A^T with row `row` replaced by e_row, distributed as A is (MatTranspose,
+  // then MatZeroRows): the system of a singular A's left null vector. Not
+  // refilled by set_values.
+  struct PinnedTranspose {
+    PetscInt row;
+  };
+  PetscMatrix(const PetscMatrix& A, PinnedTranspose pinned);
   ~PetscMatrix();
   PetscMatrix(const PetscMatrix&) = delete;
   PetscMatrix& operator=(const PetscMatrix&) = delete;

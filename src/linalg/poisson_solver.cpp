@@ -25,13 +25,15 @@ class PoissonSolverBackend {
 
 namespace {
 
-// Row k of A replaced by e_k: nonsingular when A has a one-dimensional null space.
-Matrix pin_row(const Matrix& A, int k) {
-  Eigen::SparseMatrix<double, Eigen::RowMajor> rows = A;
-  rows.row(k) *= 0.0;
-  rows.coeffRef(k, k) = 1.0;
-  rows.prune(0.0);
-  return Matrix(rows);
+// Row k of A replaced by e_k: nonsingular when A has a one-dimensional null
+// space. (With A's rows by ranks, on the rank that owns row k.)
+Matrix pin_row(const Matrix& A, int k, const RowSplit& rows = {}) {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> pinned = A;
+  if (rows.rows() != 0 && (k < rows.first() || k >= rows.end())) return Matrix(pinned);
+  pinned.row(k) *= 0.0;
+  pinned.coeffRef(k, k) = 1.0;
+  pinned.prune(0.0);
+  return Matrix(pinned);
 }
 
 using SparseLu = Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>>;
@@ -109,10 +111,11 @@ Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
 }
 
 // The same y by a PETSc solve of (-A^T with row k pinned) y = e_k (the
-// pinned row's sign kept positive for AMG), to 1e-2 of the tolerance.
+// pinned row's sign kept positive for AMG), to 1e-2 of the tolerance; A^T
+// is PETSc's transpose of the distributed -A, so no rank needs A's columns.
 Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, const RowSplit& layout, PoissonSolverOptions options) {
   options.tolerance = std::max(1e-14, 1e-2 * options.tolerance);
-  const PetscMatrix pinned(pin_row(Matrix(-Matrix(A.transpose())), k), layout);
+  const PetscMatrix pinned(PetscMatrix(Matrix(-A), layout), PetscMatrix::PinnedTranspose{k});
   PetscKrylov krylov(pinned, options);
   Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
   e[k] = 1.0;
@@ -136,11 +139,17 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
   const bool petsc_kind = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg ||
                           settings.kind == PressureSolver::mumps;
   if (petsc_kind) petsc_require();  // before PETSc's split is asked for
+  if (!petsc_kind && rows.distributed())
+    throw std::invalid_argument("pressure solver: Eigen's solvers run on one rank; use amg, gamg or mumps on several");
   split_ = !petsc_kind ? RowSplit::whole(A_.rows()) : rows.rows() != 0 ? rows : RowSplit(A_.rows());
+  // On several ranks each keeps its own rows of A alone (a replicated A loses the others).
+  if (split_.distributed())
+    A_.prune([&](Eigen::Index row, Eigen::Index, double) { return row >= split_.first() && row < split_.end(); });
   const bool is_cg = settings.kind == PressureSolver::cg;
   // amg and gamg take the singular matrix with PETSc's null spaces; the rest pin a row.
   const bool null_spaces = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg;
-  Matrix system = A_;
+  Matrix modified;  // the solver's matrix when it is not A itself (cg's A_s, or A with a row pinned)
+  bool is_modified = false;
   if (is_cg) {
     if (A_s.rows() != A_.rows() || A_s.cols() != A_.cols()) throw std::invalid_argument("pressure solver: A_s shape");
     const Matrix skew = A_s - Matrix(A_s.transpose());
@@ -148,15 +157,20 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
       throw std::invalid_argument("pressure solver: cg needs a symmetric A_s (asymmetry " +
                                   std::to_string(skew.norm() / A_s.norm()) + "); use direct or bicgstab");
     lagged_ = (A_ - A_s).pruned();
-    system = std::move(A_s);  // nonsingular: the dummies' couplings are on the right-hand side
+    modified = std::move(A_s);  // nonsingular: the dummies' couplings are on the right-hand side
+    is_modified = true;
   }
   if (singular()) {
     if (mean_weights_.size() != A_.rows()) throw std::invalid_argument("pressure solver: mean weights size");
     mean_weights_.maxCoeff(&pinned_);  // pin a particle that counts in the mean
     row_pinned_ = !is_cg && !null_spaces;
-    if (row_pinned_) system = pin_row(A_, pinned_);
+    if (row_pinned_) {
+      modified = pin_row(A_, pinned_, split_);
+      is_modified = true;
+    }
     if (null_spaces) left_null_ = petsc_left_null_vector(A_, pinned_, split_, settings);  // before the solver that takes it
   }
+  const Matrix& system = is_modified ? modified : A_;
   DirectBackend* direct = nullptr;
   PetscBackend* petsc = nullptr;
   switch (settings.kind) {
@@ -188,16 +202,23 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     // Checked: if |A^T y| is not small (a failed transpose solve), the
     // factorisation of A^T is used as before.
     // mumps: the same from its factors; amg, gamg: a PETSc solve with A^T.
+    // On several ranks row k and the products with A^T are summed over the
+    // ranks' rows.
     bool found = false;
     if (direct != nullptr || (petsc != nullptr && row_pinned_)) {
-      Eigen::VectorXd rhs = -Eigen::VectorXd(A_.row(pinned_).transpose());
+      Eigen::VectorXd rhs = -Eigen::VectorXd(A_.row(pinned_).transpose());  // zero where another rank owns row k
+      split_.sum(rhs);
       rhs[pinned_] += 1.0;
       left_null_ = direct != nullptr ? direct->solve_transpose(rhs) : petsc->solve_transpose(rhs);
-      const double check = (A_.transpose() * left_null_).norm();
-      found = left_null_.allFinite() && check <= 1e-8 * A_.norm() * left_null_.norm();
+      Eigen::VectorXd transposed = A_.transpose() * left_null_;
+      split_.sum(transposed);
+      const double a_norm = std::sqrt(split_.sum(A_.squaredNorm()));
+      found = left_null_.allFinite() && transposed.norm() <= 1e-8 * a_norm * left_null_.norm();
     } else if (null_spaces) {
       found = true;  // computed above
     }
+    if (!found && split_.distributed())
+      throw std::runtime_error("pressure solver: the left null vector of A did not come from the LU factors");
     if (!found) left_null_ = left_null_vector(A_, pinned_);
     shift_ = Eigen::VectorXd::Ones(A_.rows());
     left_null_ /= left_null_.dot(shift_);  // y.z = 1

@@ -109,6 +109,15 @@ void RowSplit::gather(Eigen::VectorXd& x) const {
             "MPI_Allgatherv");
 }
 
+void RowSplit::gather(std::vector<double>& x) const {
+  Eigen::Map<Eigen::VectorXd> whole(x.data(), static_cast<Eigen::Index>(x.size()));
+  if (whole.size() != rows_) throw std::invalid_argument("RowSplit::gather: size mismatch");
+  if (!distributed()) return;
+  mpi_check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, x.data(), counts_.data(), offsets_.data(), MPI_DOUBLE,
+                           PETSC_COMM_WORLD),
+            "MPI_Allgatherv");
+}
+
 double RowSplit::sum(double local) const {
   if (!distributed()) return local;
   double total = 0;

@@ -47,6 +47,7 @@ class RowSplit {
 
   // x (size rows()): every rank's block of x into every rank's x.
   void gather(Eigen::VectorXd& x) const;
+  void gather(std::vector<double>& x) const;
   // The sum / the maximum over the ranks of each rank's value (a NaN counts
   // as +infinity in the maximum, so that a blow-up on one rank is seen by all).
   double sum(double local) const;

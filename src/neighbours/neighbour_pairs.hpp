@@ -27,6 +27,9 @@ namespace eisph {
 struct NeighbourPairs {
   // Pairs of particle a are the entries offset[a] .. offset[a+1]-1.
   std::vector<std::size_t> offset;
+  // The rows searched, [first_row, end_row): a search by rows (one MPI rank's
+  // block of the particles) leaves the others' rows empty.
+  std::size_t first_row = 0, end_row = static_cast<std::size_t>(-1);
   std::vector<int> neighbour;   // b
   std::vector<double> r;        // |x_a - x_b|
   std::vector<double> rx, ry;   // x_a - x_b (the paper's x_ab)
@@ -36,10 +39,19 @@ struct NeighbourPairs {
 
   std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t size() const { return neighbour.size(); }
+  bool searched(std::size_t a) const { return a >= first_row && a < end_row; }
 };
 
 // Cell-list search, O(N), cells just wider than the largest support 2.5 h_ab.
 NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_dx);
+// The pairs of the rows [first_row, end_row) alone (every particle is a
+// candidate neighbour); the other rows are empty.
+NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_dx, std::size_t first_row,
+                                    std::size_t end_row);
+// The number of pairs of every particle, without storing them (the same
+// search): what a row of the operators costs, for splitting the particles
+// over MPI ranks before the operators are built.
+std::vector<int> count_neighbours(const ParticleSet& particles, double h_over_dx);
 // The same with h/dx = kernel.h() / particles.dx (kernel: the smoothing
 // length at the spacing dx).
 NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticKernel& kernel);

@@ -11,10 +11,18 @@
 //      form, or the paper's symmetric eq. 16)
 // Steps 3 and 5 write their values into one sparsity computed once from the
 // pairs (operator_pattern.hpp); the difference G is D's matrices.
+//
+// By rows (several MPI ranks): each rank searches the pairs of its block of
+// the particles alone (every particle is a candidate neighbour) and builds
+// the operators' rows there; the other rows are empty. Every step above is
+// row by row, so each row is the one the whole build gives, bit for bit; the
+// volumes of eq. 23, which the rows read at the neighbours, are computed by
+// blocks and gathered whole.
 #pragma once
 
 #include <cstddef>
 
+#include "linalg/row_split.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/operator_options.hpp"
 #include "operators/sph_operators.hpp"
@@ -24,11 +32,11 @@ namespace eisph {
 
 struct SphOperators {
   NeighbourPairs pairs;           // with the corrected gradients when asked (empty after release_pairs)
-  std::size_t pair_count = 0;     // the pairs' number, kept by release_pairs
+  std::size_t pair_count = 0;     // the pairs' number (of every rank), kept by release_pairs
   VectorOperator divergence;      // D
   VectorOperator symmetric_gradient;  // the paper's eq. 16 when asked for; empty otherwise
   SparseMatrix laplacian;         // L
-  std::size_t uncorrected_rows = 0;  // gradient correction: rows left as they were (near-singular moments)
+  std::size_t uncorrected_rows = 0;  // gradient correction: rows left as they were (near-singular moments), every rank's
 
   // G: the difference form is D's own matrices, not a copy of them.
   const VectorOperator& gradient() const { return symmetric_gradient.x.size() > 0 ? symmetric_gradient : divergence; }
@@ -47,8 +55,9 @@ enum class VolumeRule { kernel_sum_if_non_uniform, keep };
 // the masses m = rho V that follow.
 void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kernel);
 
+// rows: the particles whose rows this rank builds (default: all of them).
 SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& kernel,
                                  PressureGradient gradient_form,
-                                 VolumeRule volumes = VolumeRule::kernel_sum_if_non_uniform);
+                                 VolumeRule volumes = VolumeRule::kernel_sum_if_non_uniform, const RowSplit& rows = {});
 
 }  // namespace eisph

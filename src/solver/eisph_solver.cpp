@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "linalg/petsc_session.hpp"
+
 namespace eisph {
 
 namespace {
@@ -15,7 +17,7 @@ using Clock = std::chrono::steady_clock;
 PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
                                   const ParticleSet& particles, const MethodOptions& settings,
                                   const RowSplit& particle_split) {
-  PressureSystem system = fold_pressure_system(laplacian, boundary, particles);
+  PressureSystem system = fold_pressure_system(laplacian, boundary, particles, settings.pressure_solver == PressureSolver::cg);
   PoissonSolverOptions options;  // the case file's [solver] keys, in linalg's terms
   options.kind = settings.pressure_solver;
   options.tolerance = settings.tolerance;
@@ -37,13 +39,21 @@ ConvectiveTimeStepOptions cfl_options(const FlowOptions& flow) {
   return options;
 }
 
-// A particle's share of the step's products: its row's entries (the
-// operators share the pattern of L; an empty row, a dummy's say, weighs 1).
-std::vector<double> row_weights(const SparseMatrix& laplacian) {
-  std::vector<double> weights(static_cast<std::size_t>(laplacian.rows()));
-  for (Eigen::Index a = 0; a < laplacian.rows(); ++a)
-    weights[static_cast<std::size_t>(a)] = 1.0 + static_cast<double>(laplacian.outerIndexPtr()[a + 1] - laplacian.outerIndexPtr()[a]);
+// A particle's share of the step's products: its row's entries, known from
+// its neighbours before the operators are built (the operators share the
+// pattern of L: the neighbours and the diagonal; an empty row, a dummy's
+// say, weighs 1).
+std::vector<double> row_weights(const ParticleSet& particles, double h_over_dx) {
+  const std::vector<int> neighbours = count_neighbours(particles, h_over_dx);
+  std::vector<double> weights(particles.size(), 1.0);
+  for (std::size_t a = 0; a < particles.size(); ++a)
+    if (carries_equations(particles.kind[a])) weights[a] += 1.0 + neighbours[a];
   return weights;
+}
+
+RowSplit particle_blocks(const ParticleSet& particles, const FlowOptions& options) {
+  if (process_count() == 1) return RowSplit::whole(static_cast<Eigen::Index>(particles.size()));
+  return RowSplit::balanced(row_weights(particles, options.kernel.h_over_dx));
 }
 
 MomentumSolverOptions momentum_options(const MethodOptions& solver) {
@@ -57,8 +67,9 @@ MomentumSolverOptions momentum_options(const MethodOptions& solver) {
 
 // The operators of the particles without their pairs, which nothing needs
 // once the matrices are built: they would be a fifth of the memory.
-SphOperators operators_without_pairs(ParticleSet& particles, const FlowOptions& options) {
-  SphOperators ops = build_sph_operators(particles, options.kernel, options.solver.pressure_gradient);
+SphOperators operators_without_pairs(ParticleSet& particles, const FlowOptions& options, const RowSplit& rows) {
+  SphOperators ops = build_sph_operators(particles, options.kernel, options.solver.pressure_gradient,
+                                         VolumeRule::kernel_sum_if_non_uniform, rows);
   ops.release_pairs();
   return ops;
 }
@@ -69,8 +80,8 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
     : options_(options),
       particles_(std::move(particles)),
       kernel_(options.kernel.h_over_dx * particles_.dx),
-      operators_(operators_without_pairs(particles_, options)),
-      particle_split_(RowSplit::balanced(row_weights(laplacian_))),
+      particle_split_(particle_blocks(particles_, options)),
+      operators_(operators_without_pairs(particles_, options, particle_split_)),
       boundary_(particles_, options.solver.dummy_velocity, options.solver.outlet_pressure, kernel_.h(),
                 options.solver.wall_pressure),
       poisson_(make_poisson_solver(laplacian_, boundary_, particles_, options.solver, particle_split_)),
@@ -125,7 +136,8 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
     wall_laplacian_ = rows * laplacian_;
   }
   refresh_wall_pressure();
-  fixed_source_ = boundary_.unknown_rows() * (laplacian_ * boundary_.pressure_offset());
+  multiply(laplacian_, boundary_.pressure_offset(), work_);
+  fixed_source_ = boundary_.unknown_rows() * work_;
   const auto& unknowns = boundary_.unknown_particles();
   wall_rows_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns.size()));
   for (std::size_t k = 0; k < unknowns.size(); ++k)
@@ -369,6 +381,8 @@ void EisphSolver::refresh_wall_pressure() {
   state_.p = boundary_.pressure_prolongation() * (boundary_.unknown_rows() * state_.p) + boundary_.pressure_offset();
   Eigen::VectorXd gx = rho_ * (nu_ * (wall_laplacian_ * state_.u));
   Eigen::VectorXd gy = rho_ * (nu_ * (wall_laplacian_ * state_.v));
+  particle_split_.sum(gx);  // each link's row is on the rank that owns it
+  particle_split_.sum(gy);
   const auto& links = boundary_.neumann_links();
   for (std::size_t k = 0; k < links.size(); ++k) {  // F at the last time it was evaluated
     gx[static_cast<Eigen::Index>(k)] += rho_ * force_x_[links[k]];

@@ -121,13 +121,14 @@ class EisphSolver final : public FlowSolver {
   FlowOptions options_;
   ParticleSet particles_;
   QuarticKernel kernel_;                  // at the smallest spacing dx: the time step's h
-  SphOperators operators_;                // built once (operators/operator_set.hpp), the pairs then freed
+  // This rank's block of the particles (several MPI ranks), balanced by the
+  // rows' entries; the pressure unknowns' and the momentum particles' blocks
+  // follow it.
+  RowSplit particle_split_;
+  SphOperators operators_;                // built once, this rank's rows (operators/operator_set.hpp), the pairs then freed
   const VectorOperator& divergence_ = operators_.divergence;  // D (eq. 17)
   const VectorOperator& gradient_ = operators_.gradient();      // G (difference form, or the paper's eq. 16)
   const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
-  // This rank's block of the particles (several MPI ranks); the pressure
-  // unknowns' and the momentum particles' blocks follow it.
-  RowSplit particle_split_;
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                              // A = S L P, fixed
   std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"

@@ -53,14 +53,16 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
     throw std::logic_error("implicit momentum: L, Dx and Dy must share one compressed pattern");
   if (unknowns.rows() != 0 && unknowns.rows() != static_cast<Eigen::Index>(momentum_.size()))
     throw std::invalid_argument("implicit momentum: the unknowns' split has the wrong size");
+  if (options.kind != MomentumSolver::petsc && unknowns.distributed())
+    throw std::invalid_argument("implicit momentum: Eigen's BiCGSTAB runs on one rank; use the petsc solver on several");
   const SparseMatrix& E = boundary.velocity_prolongation();
   const Eigen::Index n = K_.rows();
   K_diagonal_.assign(static_cast<std::size_t>(n), -1);
   for (Eigen::Index a = 0; a < n; ++a)
     for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
       if (K_.innerIndexPtr()[k] == a) K_diagonal_[static_cast<std::size_t>(a)] = k;
-  for (const int a : momentum_)
-    if (K_diagonal_[static_cast<std::size_t>(a)] < 0)
+  for (Eigen::Index i = split_.first(); i < split_.end(); ++i)  // this rank's rows (L holds no others on several ranks)
+    if (K_diagonal_[static_cast<std::size_t>(momentum_[static_cast<std::size_t>(i)])] < 0)
       throw std::logic_error("implicit momentum: a momentum particle has no diagonal entry");
   // The unknowns whose row of K reaches a particle that is not a momentum
   // particle (a wall, inlet or dummy): the only rows where K g is not zero.

@@ -100,8 +100,10 @@ nlohmann::json EisphSolver::momentum_balance_summary() const {
   const auto& V = particles_.volume;
   const FlowState& s = state_;
   const double g_sign = options_.solver.pressure_gradient == PressureGradient::symmetric ? 1.0 : -1.0;
-  const auto pair = [](double scale, ForceSum a, ForceSum b = {}) {
-    return json{{"net", scale * (a.net + b.net)}, {"internal", scale * (a.internal + b.internal)}};
+  // Each rank sums over its rows of the operators; the sums over the ranks.
+  const auto pair = [&](double scale, ForceSum a, ForceSum b = {}) {
+    return json{{"net", scale * particle_split_.sum(a.net + b.net)},
+                {"internal", scale * particle_split_.sum(a.internal + b.internal)}};
   };
   const auto vector = [](const json& x, const json& y) {
     return json{{"net", {x["net"], y["net"]}}, {"internal", {x["internal"], y["internal"]}}};
