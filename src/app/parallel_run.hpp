@@ -1,20 +1,25 @@
 // A run on several MPI ranks (mpirun -np N build/eisph run CASE.toml).
 //
-// This is the replicated-data stage of eisph's distribution: every rank
-// makes the whole particle set, builds every operator and holds every field,
-// and steps them in the same order. What the ranks share out is the work:
-// the pressure Poisson solve and the implicit momentum solve go through
-// PETSc on PETSC_COMM_WORLD, each rank owning a block of rows
+// This is the second stage of eisph's distribution, distributed operators
+// on replicated fields. Every rank makes the whole particle set and holds
+// every field whole, and steps them in the same order. The particles are
+// split into contiguous blocks balanced by their rows' entries, and each rank
+// searches the neighbours of its own block and builds only its rows of the
+// SPH operators and of the pressure and momentum matrices
+// (operators/operator_set.hpp); the pressure unknowns and the momentum
+// particles follow the particles' blocks (RowSplit::following). The solves
+// go through PETSc on PETSC_COMM_WORLD in that layout
 // (linalg/petsc_matrix.hpp), and each solution comes back whole to every
 // rank; the step's operator products, the momentum assembly and the
 // residuals are computed by blocks of rows and gathered
-// (linalg/row_split.hpp, solver/eisph_solver.hpp). So the ranks stay in step
-// bit for bit, every decision the run loop takes
+// (linalg/row_split.hpp, solver/eisph_solver.hpp). So the ranks stay in step,
+// every decision the run loop takes
 // (steady, blown up, landed on an output time) is the same on all of them,
 // and rank 0 alone writes the outputs (fields, checkpoint, profiles, forces,
 // summary) and the log. A checkpoint holds the whole state, so it restarts on
-// any rank count. What this stage does not distribute: the particles, the
-// operators, the fields and the memory (each rank holds it all).
+// any rank count. What this stage does not distribute: the particles and the
+// fields (each rank holds them whole), the boundary rules and the work
+// outside the products.
 //
 // The case's linear solvers are mapped onto their distributed counterparts:
 //   solver.pressure_solver   direct -> mumps (PETSc's LU through MUMPS),

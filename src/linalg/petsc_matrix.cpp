@@ -10,14 +10,36 @@
 
 namespace eisph {
 
-PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A, const RowSplit& layout)
-    : PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor>(A), layout) {}
+namespace {
+
+using PetscRows = Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>;  // CSR with PETSc's index type
+
+// A compressed CSR of A with PETSc's index type: A itself when it is one
+// already (no copy), else `copy`.
+template <class Matrix>
+const PetscRows& petsc_rows(const Matrix& A, PetscRows& copy) {
+  if constexpr (std::is_same_v<Matrix, PetscRows>)
+    if (A.isCompressed()) return A;
+  copy = A;
+  return copy;
+}
+
+}  // namespace
+
+PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double>& A, const RowSplit& layout) {
+  PetscRows copy;
+  make(petsc_rows(A, copy), layout);
+}
 
 PetscMatrix::PetscMatrix(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const RowSplit& layout) {
+  PetscRows copy;
+  make(petsc_rows(A, copy), layout);
+}
+
+void PetscMatrix::make(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows, const RowSplit& layout) {
   petsc_require();
-  if (A.rows() != A.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
-  if (layout.rows() != 0 && layout.rows() != A.rows()) throw std::invalid_argument("PetscMatrix: the layout's size");
-  const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt> rows = A;  // CSR with PETSc's index type
+  if (rows.rows() != rows.cols()) throw std::invalid_argument("PetscMatrix: the matrix must be square");
+  if (layout.rows() != 0 && layout.rows() != rows.rows()) throw std::invalid_argument("PetscMatrix: the layout's size");
   rows_ = static_cast<PetscInt>(rows.rows());
   try {
     fill(rows, layout);

@@ -62,6 +62,7 @@ class PetscMatrix {
   PetscInt rows() const { return rows_; }
 
  private:
+  void make(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows, const RowSplit& layout);
   void fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows, const RowSplit& layout);
   void copy_rows(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscInt>& rows);
   std::pair<Mat, Mat> blocks() const;  // the rank's diagonal and off-diagonal SeqAIJ blocks (one rank: the Mat, none)

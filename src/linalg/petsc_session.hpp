@@ -14,8 +14,8 @@
 // Several MPI ranks (mpirun -np N): the app starts PETSc at once (every rank
 // must take part in MPI_Init), and the linear solves through PETSc are
 // distributed over PETSC_COMM_WORLD; each rank holds the whole particle set
-// and every field (linalg/petsc_matrix.hpp: each rank fills its own rows, and
-// a solution comes back whole to every rank).
+// and every field, and its own rows of the matrices (linalg/petsc_matrix.hpp:
+// each rank fills its own rows, and a solution comes back whole to every rank).
 #pragma once
 
 namespace eisph {

@@ -6,11 +6,12 @@
 //
 // balanced() splits by weight instead, for work no PETSc object shares.
 //
-// The replicated-data stage (app/parallel_run.hpp) shares out the work of a
-// step with it: every rank holds every field whole, computes its own block of
-// a product, a residual or an update, and gather() makes the result whole on
-// every rank again (MPI_Allgatherv), while sum() and max() reduce what each
-// rank found over its block (MPI_Allreduce). On one rank, or while PETSc is
+// The distributed-operator stage (app/parallel_run.hpp) shares out the work
+// of a step with it: every rank holds every field whole and its own rows of
+// the operators, computes its own block of a product, a residual or an
+// update, and gather() makes the result whole on every rank again
+// (MPI_Allgatherv), while sum() and max() reduce what each rank found over
+// its block (MPI_Allreduce). On one rank, or while PETSc is
 // not started, the rank owns every row and these are identities.
 #pragma once
 

@@ -30,11 +30,12 @@
 // the step (|q|/dt_p L/(rho U^3)) are both below time.steady_tolerance.
 //
 // On several MPI ranks (app/parallel_run.hpp) every rank holds the whole
-// state and steps it, and the work is shared out by blocks of rows
-// (linalg/row_split.hpp): each rank computes its block of the particles' rows
-// of every operator product of the step (G p, the predictor, D u*, the
-// stabilised source, G q, the residual) and the blocks are gathered; the
-// momentum and pressure solves are PETSc's, distributed the same way; the
+// state and steps it, and the operators and the work are shared out by blocks
+// of rows (linalg/row_split.hpp): each rank builds its block of the
+// particles' rows of the operators alone, computes those rows of every
+// operator product of the step (G p, the predictor, D u*, the stabilised
+// source, G q, the residual) and the blocks are gathered; the momentum and
+// pressure solves are PETSc's, on the unknowns of the same blocks; the
 // Anderson history is kept by blocks. So each rank ends every step with the
 // same whole state.
 #pragma once
