@@ -77,33 +77,44 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
       }
   }
 
-  // A = S_M K E: its pattern, then T with A.values = T K.values.
+  // A = S_M K E and T with A.values = T K.values, row by row straight into
+  // compressed form: row i of A (momentum particle a) has a column for each
+  // E column that K's row a reaches, and T's row of that entry holds the
+  // entries k of K's row a that reach it, with E's weights. (No triplets:
+  // at 2 x 16 bytes a contribution they were the set-up's memory peak.)
   const auto m = static_cast<Eigen::Index>(momentum_.size());
-  std::vector<Eigen::Triplet<double>> pattern;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const int a = momentum_[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
-      for (SparseMatrix::InnerIterator e(E, K_.innerIndexPtr()[k]); e; ++e)
-        pattern.emplace_back(static_cast<int>(i), static_cast<int>(e.col()), 1.0);
-  }
-  A_.resize(m, m);
-  A_.setFromTriplets(pattern.begin(), pattern.end());
-  A_.makeCompressed();
-  const auto index_in_A = [&](Eigen::Index i, Eigen::Index j) {
-    const int* begin = A_.innerIndexPtr() + A_.outerIndexPtr()[i];
-    const int* end = A_.innerIndexPtr() + A_.outerIndexPtr()[i + 1];
-    return static_cast<int>(std::lower_bound(begin, end, static_cast<int>(j)) - A_.innerIndexPtr());
+  struct Contribution {
+    int column, k;
+    double weight;
   };
-  std::vector<Eigen::Triplet<double>> t;
+  std::vector<Contribution> row;
+  std::vector<int> a_outer(static_cast<std::size_t>(m) + 1, 0), a_inner, t_outer(1, 0), t_inner;
+  std::vector<double> t_value;
+  const auto reserve = static_cast<std::size_t>(K_.nonZeros());
+  a_inner.reserve(reserve);
+  t_outer.reserve(reserve + 1);
+  t_inner.reserve(reserve);
+  t_value.reserve(reserve);
   for (Eigen::Index i = 0; i < m; ++i) {
     const int a = momentum_[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
+    row.clear();
+    for (int k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
       for (SparseMatrix::InnerIterator e(E, K_.innerIndexPtr()[k]); e; ++e)
-        t.emplace_back(index_in_A(i, e.col()), static_cast<int>(k), e.value());
+        row.push_back({static_cast<int>(e.col()), k, e.value()});
+    std::stable_sort(row.begin(), row.end(), [](const Contribution& x, const Contribution& y) { return x.column < y.column; });
+    for (std::size_t j = 0; j < row.size();) {
+      const int column = row[j].column;
+      a_inner.push_back(column);
+      for (; j < row.size() && row[j].column == column; ++j) {  // k increasing within a column
+        t_inner.push_back(row[j].k);
+        t_value.push_back(row[j].weight);
+      }
+      t_outer.push_back(static_cast<int>(t_inner.size()));
+    }
+    a_outer[static_cast<std::size_t>(i) + 1] = static_cast<int>(a_inner.size());
   }
-  T_.resize(A_.nonZeros(), K_.nonZeros());
-  T_.setFromTriplets(t.begin(), t.end());
-
+  A_ = compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0));  // values: assemble()
+  T_ = compressed_matrix(static_cast<Eigen::Index>(a_inner.size()), K_.nonZeros(), t_outer, t_inner, t_value);
 
   krylov_->solver.setTolerance(options_.tolerance);
   krylov_->solver.setMaxIterations(options_.max_iterations);
