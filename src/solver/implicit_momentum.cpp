@@ -46,7 +46,6 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
       split_(options.kind != MomentumSolver::petsc ? RowSplit::whole(static_cast<Eigen::Index>(momentum_.size()))
              : unknowns.rows() != 0 ? unknowns
                                     : (petsc_require(), RowSplit(static_cast<Eigen::Index>(momentum_.size())))),
-      K_(laplacian),
       krylov_(std::make_unique<Krylov>()) {
   if (!laplacian.isCompressed() || !divergence.x.isCompressed() || !divergence.y.isCompressed() ||
       !same_pattern(laplacian, divergence.x) || !same_pattern(laplacian, divergence.y))
@@ -56,11 +55,12 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   if (options.kind != MomentumSolver::petsc && unknowns.distributed())
     throw std::invalid_argument("implicit momentum: Eigen's BiCGSTAB runs on one rank; use the petsc solver on several");
   const SparseMatrix& E = boundary.velocity_prolongation();
-  const Eigen::Index n = K_.rows();
+  const SparseMatrix& K = laplacian;  // K's pattern: L's
+  const Eigen::Index n = K.rows();
   K_diagonal_.assign(static_cast<std::size_t>(n), -1);
   for (Eigen::Index a = 0; a < n; ++a)
-    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
-      if (K_.innerIndexPtr()[k] == a) K_diagonal_[static_cast<std::size_t>(a)] = k;
+    for (Eigen::Index k = K.outerIndexPtr()[a]; k < K.outerIndexPtr()[a + 1]; ++k)
+      if (K.innerIndexPtr()[k] == a) K_diagonal_[static_cast<std::size_t>(a)] = k;
   for (Eigen::Index i = split_.first(); i < split_.end(); ++i)  // this rank's rows (L holds no others on several ranks)
     if (K_diagonal_[static_cast<std::size_t>(momentum_[static_cast<std::size_t>(i)])] < 0)
       throw std::logic_error("implicit momentum: a momentum particle has no diagonal entry");
@@ -70,8 +70,8 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   for (const int a : momentum_) is_momentum[static_cast<std::size_t>(a)] = 1;
   for (std::size_t i = 0; i < momentum_.size(); ++i) {
     const int a = momentum_[i];
-    for (Eigen::Index k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
-      if (!is_momentum[static_cast<std::size_t>(K_.innerIndexPtr()[k])]) {
+    for (Eigen::Index k = K.outerIndexPtr()[a]; k < K.outerIndexPtr()[a + 1]; ++k)
+      if (!is_momentum[static_cast<std::size_t>(K.innerIndexPtr()[k])]) {
         boundary_band_.push_back(static_cast<Eigen::Index>(i));
         break;
       }
@@ -90,7 +90,7 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   std::vector<Contribution> row;
   std::vector<int> a_outer(static_cast<std::size_t>(m) + 1, 0), a_inner, t_outer(1, 0), t_inner;
   std::vector<double> t_value;
-  const auto reserve = static_cast<std::size_t>(K_.nonZeros());
+  const auto reserve = static_cast<std::size_t>(K.nonZeros());
   a_inner.reserve(reserve);
   t_outer.reserve(reserve + 1);
   t_inner.reserve(reserve);
@@ -98,8 +98,8 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   for (Eigen::Index i = 0; i < m; ++i) {
     const int a = momentum_[static_cast<std::size_t>(i)];
     row.clear();
-    for (int k = K_.outerIndexPtr()[a]; k < K_.outerIndexPtr()[a + 1]; ++k)
-      for (SparseMatrix::InnerIterator e(E, K_.innerIndexPtr()[k]); e; ++e)
+    for (int k = K.outerIndexPtr()[a]; k < K.outerIndexPtr()[a + 1]; ++k)
+      for (SparseMatrix::InnerIterator e(E, K.innerIndexPtr()[k]); e; ++e)
         row.push_back({static_cast<int>(e.col()), k, e.value()});
     std::stable_sort(row.begin(), row.end(), [](const Contribution& x, const Contribution& y) { return x.column < y.column; });
     for (std::size_t j = 0; j < row.size();) {
@@ -114,7 +114,9 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
     a_outer[static_cast<std::size_t>(i) + 1] = static_cast<int>(a_inner.size());
   }
   A_ = compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0));  // values: assemble()
-  T_ = compressed_matrix(static_cast<Eigen::Index>(a_inner.size()), K_.nonZeros(), t_outer, t_inner, t_value);
+  T_ = compressed_matrix(static_cast<Eigen::Index>(a_inner.size()), K.nonZeros(), t_outer, t_inner, t_value);
+  band_offset_u_.assign(boundary_band_.size(), 0.0);
+  band_offset_v_.assign(boundary_band_.size(), 0.0);
 
   krylov_->solver.setTolerance(options_.tolerance);
   krylov_->solver.setMaxIterations(options_.max_iterations);
@@ -122,27 +124,49 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
 
 ImplicitMomentum::~ImplicitMomentum() = default;
 
-// K's rows at this rank's unknowns, then A's rows of this rank (A.values =
-// T K.values, row block by row block: T's rows are A's values in order).
+// A's rows of this rank, A.values = T K.values, each K value made where T
+// reads it (K itself is not stored: its pattern is L's), and K g on this
+// rank's rows of the boundary band for both components' g.
 void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorXd& wx, const Eigen::VectorXd& wy) {
   const double* l = laplacian_.valuePtr();
   const double* dx = divergence_.x.valuePtr();
   const double* dy = divergence_.y.valuePtr();
-  double* k = K_.valuePtr();
-  const int* outer = K_.outerIndexPtr();
-  const int* column = K_.innerIndexPtr();
+  const int* column = laplacian_.innerIndexPtr();
+  const auto k_value = [&](int k, int diagonal_entry) {  // -nu L + Dx w_x + Dy w_y (+ a0/dt on the diagonal)
+    const int b = column[k];
+    const double value = -nu * l[k] + dx[k] * wx[b] + dy[k] * wy[b];
+    return k == diagonal_entry ? value + diagonal : value;
+  };
+  const int* a_outer = A_.outerIndexPtr();
+  const int* t_outer = T_.outerIndexPtr();
+  const int* t_column = T_.innerIndexPtr();
+  const double* t_value = T_.valuePtr();
+  double* a_value = A_.valuePtr();
   for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
-    const int a = momentum_[static_cast<std::size_t>(i)];
-    for (int e = outer[a]; e < outer[a + 1]; ++e) {
-      const int b = column[e];
-      k[e] = -nu * l[e] + dx[e] * wx[b] + dy[e] * wy[b];
+    const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(momentum_[static_cast<std::size_t>(i)])]);
+    for (int s = a_outer[i]; s < a_outer[i + 1]; ++s) {
+      double value = 0;
+      for (int j = t_outer[s]; j < t_outer[s + 1]; ++j) value += t_value[j] * k_value(t_column[j], d);
+      a_value[s] = value;
     }
-    k[K_diagonal_[static_cast<std::size_t>(a)]] += diagonal;
   }
-  const Eigen::Index begin = A_.outerIndexPtr()[split_.first()];
-  const Eigen::Index count = A_.outerIndexPtr()[split_.end()] - begin;
-  Eigen::Map<Eigen::VectorXd>(A_.valuePtr() + begin, count) =
-      T_.middleRows(begin, count) * Eigen::Map<const Eigen::VectorXd>(K_.valuePtr(), K_.nonZeros());
+  const Eigen::VectorXd& g_u = boundary_.velocity_offset_u();
+  const Eigen::VectorXd& g_v = boundary_.velocity_offset_v();
+  const int* outer = laplacian_.outerIndexPtr();
+  for (std::size_t j = 0; j < boundary_band_.size(); ++j) {
+    const Eigen::Index i = boundary_band_[j];
+    if (i < split_.first() || i >= split_.end()) continue;
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(a)]);
+    double ku = 0, kv = 0;
+    for (int k = outer[a]; k < outer[a + 1]; ++k) {
+      const double value = k_value(k, d);
+      ku += value * g_u[column[k]];
+      kv += value * g_v[column[k]];
+    }
+    band_offset_u_[j] = ku;
+    band_offset_v_[j] = kv;
+  }
   if (options_.kind == MomentumSolver::petsc) {
     if (krylov_->petsc) {
       krylov_->petsc_matrix->set_values(A_);  // the next solve rebuilds the preconditioner
@@ -159,16 +183,18 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
 
 // This rank's rows: the right-hand side S_M (b - K g), the initial residual
 // and the final one; the correction and the solution whole on every rank.
-double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi,
-                                         int& iterations) {
+double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset,
+                                         const std::vector<double>& band_offset, Eigen::VectorXd& phi, int& iterations) {
   const auto m = static_cast<Eigen::Index>(momentum_.size());
   const Eigen::Index first = split_.first(), count = split_.size();
   rhs_.setZero(m);
   x_.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) x_[i] = phi[momentum_[static_cast<std::size_t>(i)]];
   for (Eigen::Index i = first; i < split_.end(); ++i) rhs_[i] = b[momentum_[static_cast<std::size_t>(i)]];
-  for (const Eigen::Index i : boundary_band_)  // K g: g is zero on the momentum particles
-    if (i >= first && i < split_.end()) rhs_[i] -= K_.row(momentum_[static_cast<std::size_t>(i)]).dot(offset);
+  for (std::size_t j = 0; j < boundary_band_.size(); ++j) {  // K g: g is zero on the momentum particles
+    const Eigen::Index i = boundary_band_[j];
+    if (i >= first && i < split_.end()) rhs_[i] -= band_offset[j];
+  }
   // The correction from the previous values: A dx = b - A x0, solved to a
   // tolerance relative to that initial residual (the change a step makes),
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
@@ -197,8 +223,8 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
 MomentumSolveStats ImplicitMomentum::solve(const Eigen::VectorXd& b_u, const Eigen::VectorXd& b_v, Eigen::VectorXd& u,
                                            Eigen::VectorXd& v) {
   MomentumSolveStats stats;
-  const double ru = solve_component(b_u, boundary_.velocity_offset_u(), u, stats.iterations);
-  const double rv = solve_component(b_v, boundary_.velocity_offset_v(), v, stats.iterations);
+  const double ru = solve_component(b_u, boundary_.velocity_offset_u(), band_offset_u_, u, stats.iterations);
+  const double rv = solve_component(b_v, boundary_.velocity_offset_v(), band_offset_v_, v, stats.iterations);
   stats.residual = std::max(ru, rv);
   if (!(stats.residual <= std::max(100 * options_.tolerance, 1e-6)))
     throw std::runtime_error("implicit momentum: BiCGSTAB did not converge (relative residual " +

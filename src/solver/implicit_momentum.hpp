@@ -87,7 +87,8 @@ class ImplicitMomentum {
   std::size_t unknowns() const { return momentum_.size(); }
 
  private:
-  double solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, Eigen::VectorXd& phi, int& iterations);
+  double solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, const std::vector<double>& band_offset,
+                         Eigen::VectorXd& phi, int& iterations);
 
   const SparseMatrix& laplacian_;
   const VectorOperator& divergence_;
@@ -95,11 +96,11 @@ class ImplicitMomentum {
   MomentumSolverOptions options_;
   std::vector<int> momentum_;            // particle index of each unknown
   RowSplit split_;                       // this rank's block of the unknowns (all of them on one rank)
-  SparseMatrix K_;                       // pattern of L; assemble() sets the values of this rank's unknowns' rows
-  std::vector<Eigen::Index> K_diagonal_; // index into K's values of each row's diagonal (-1: empty row)
+  std::vector<Eigen::Index> K_diagonal_; // index into K's values (L's pattern) of each row's diagonal (-1: empty row)
   std::vector<Eigen::Index> boundary_band_;  // unknowns whose row of K sees a wall, inlet or dummy (K g there only)
+  std::vector<double> band_offset_u_, band_offset_v_;  // K g_u, K g_v there, from the last assemble (this rank's rows)
   SparseMatrix A_;                       // S_M K E, pattern fixed
-  SparseMatrix T_;                       // A.values = T K.values
+  SparseMatrix T_;                       // A.values = T K.values (K's values indexed as L's)
   struct Krylov;
   std::unique_ptr<Krylov> krylov_;
   Eigen::VectorXd x_, rhs_, r0_;
