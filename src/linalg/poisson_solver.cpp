@@ -224,7 +224,8 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     left_null_ /= left_null_.dot(shift_);  // y.z = 1
   }
   n_ = A_.rows();
-  residual_rows_ = Eigen::SparseMatrix<double, Eigen::RowMajor>(A_).middleRows(split_.first(), split_.size());
+  residual_rows_ = A_;  // this rank's rows alone on several ranks (the others were pruned above)
+  residual_rows_.makeCompressed();
   A_ = Matrix();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -259,7 +260,7 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
   if (row_pinned_) system_b[pinned_] = 0.0;
   stats.iterations = impl_->solve(system_b, q);
   if (singular()) q.array() -= mean_weights_.dot(q);
-  const Eigen::VectorXd r = residual_rows_ * q - b.segment(split_.first(), split_.size());
+  const Eigen::VectorXd r = residual_rows_.middleRows(split_.first(), split_.size()) * q - b.segment(split_.first(), split_.size());
   stats.residual = std::sqrt(split_.sum(r.squaredNorm())) / b.norm();
   if (!q.allFinite()) throw std::runtime_error("pressure solver: non-finite solution");
   return stats;

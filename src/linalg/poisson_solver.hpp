@@ -83,9 +83,10 @@ class PoissonSolver {
  private:
   Matrix A_;       // during set-up only (freed at its end: the backend holds its own copy)
   Eigen::Index n_ = 0;  // unknowns
-  // The residual's rows: A's rows of this rank's block of the unknowns
-  // (the given split or PETSc's with a PETSc solver, all of them with Eigen's), so that
-  // each rank checks its share and one sum gives |A q - b|.
+  // The residual's rows: A, which on several ranks keeps only the rows of
+  // this rank's block of the unknowns (the given split or PETSc's with a
+  // PETSc solver, all of them with Eigen's), so that each rank checks its
+  // share and one sum gives |A q - b|.
   RowSplit split_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> residual_rows_;
   Matrix lagged_;  // cg: A - A_s, applied to the previous solution

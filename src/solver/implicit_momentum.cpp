@@ -82,6 +82,9 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   // E column that K's row a reaches, and T's row of that entry holds the
   // entries k of K's row a that reach it, with E's weights. (No triplets:
   // at 2 x 16 bytes a contribution they were the set-up's memory peak.)
+  // Off the boundary band every column of K's row is a momentum particle,
+  // whose row of E is 1 on itself: A's row is K's entry for entry, and T
+  // has rows for the band's entries alone.
   const auto m = static_cast<Eigen::Index>(momentum_.size());
   struct Contribution {
     int column, k;
@@ -90,31 +93,34 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   std::vector<Contribution> row;
   std::vector<int> a_outer(static_cast<std::size_t>(m) + 1, 0), a_inner, t_outer(1, 0), t_inner;
   std::vector<double> t_value;
-  const auto reserve = static_cast<std::size_t>(K.nonZeros());
-  a_inner.reserve(reserve);
-  t_outer.reserve(reserve + 1);
-  t_inner.reserve(reserve);
-  t_value.reserve(reserve);
+  a_inner.reserve(static_cast<std::size_t>(K.nonZeros()));
+  std::size_t band = 0;  // the next boundary_band_ entry (increasing i)
   for (Eigen::Index i = 0; i < m; ++i) {
     const int a = momentum_[static_cast<std::size_t>(i)];
+    const bool in_band = band < boundary_band_.size() && boundary_band_[band] == i;
     row.clear();
     for (int k = K.outerIndexPtr()[a]; k < K.outerIndexPtr()[a + 1]; ++k)
       for (SparseMatrix::InnerIterator e(E, K.innerIndexPtr()[k]); e; ++e)
         row.push_back({static_cast<int>(e.col()), k, e.value()});
-    std::stable_sort(row.begin(), row.end(), [](const Contribution& x, const Contribution& y) { return x.column < y.column; });
+    if (in_band) {
+      band_t_first_.push_back(static_cast<int>(t_outer.size()) - 1);
+      ++band;
+      std::stable_sort(row.begin(), row.end(), [](const Contribution& x, const Contribution& y) { return x.column < y.column; });
+    }
     for (std::size_t j = 0; j < row.size();) {
       const int column = row[j].column;
       a_inner.push_back(column);
       for (; j < row.size() && row[j].column == column; ++j) {  // k increasing within a column
+        if (!in_band) continue;
         t_inner.push_back(row[j].k);
         t_value.push_back(row[j].weight);
       }
-      t_outer.push_back(static_cast<int>(t_inner.size()));
+      if (in_band) t_outer.push_back(static_cast<int>(t_inner.size()));
     }
     a_outer[static_cast<std::size_t>(i) + 1] = static_cast<int>(a_inner.size());
   }
   A_ = compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0));  // values: assemble()
-  T_ = compressed_matrix(static_cast<Eigen::Index>(a_inner.size()), K.nonZeros(), t_outer, t_inner, t_value);
+  T_ = compressed_matrix(static_cast<Eigen::Index>(t_outer.size()) - 1, K.nonZeros(), t_outer, t_inner, t_value);
   band_offset_u_.assign(boundary_band_.size(), 0.0);
   band_offset_v_.assign(boundary_band_.size(), 0.0);
 
@@ -142,17 +148,25 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
   const int* t_column = T_.innerIndexPtr();
   const double* t_value = T_.valuePtr();
   double* a_value = A_.valuePtr();
+  const int* outer = laplacian_.outerIndexPtr();
+  std::size_t band = static_cast<std::size_t>(
+      std::lower_bound(boundary_band_.begin(), boundary_band_.end(), split_.first()) - boundary_band_.begin());
   for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
-    const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(momentum_[static_cast<std::size_t>(i)])]);
-    for (int s = a_outer[i]; s < a_outer[i + 1]; ++s) {
-      double value = 0;
-      for (int j = t_outer[s]; j < t_outer[s + 1]; ++j) value += t_value[j] * k_value(t_column[j], d);
-      a_value[s] = value;
+    const int a = momentum_[static_cast<std::size_t>(i)];
+    const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(a)]);
+    if (band < boundary_band_.size() && boundary_band_[band] == i) {  // A's entries through T
+      int t = band_t_first_[band++];
+      for (int s = a_outer[i]; s < a_outer[i + 1]; ++s, ++t) {
+        double value = 0;
+        for (int j = t_outer[t]; j < t_outer[t + 1]; ++j) value += t_value[j] * k_value(t_column[j], d);
+        a_value[s] = value;
+      }
+    } else {  // K's row entry for entry
+      for (int s = a_outer[i], k = outer[a]; s < a_outer[i + 1]; ++s, ++k) a_value[s] = k_value(k, d);
     }
   }
   const Eigen::VectorXd& g_u = boundary_.velocity_offset_u();
   const Eigen::VectorXd& g_v = boundary_.velocity_offset_v();
-  const int* outer = laplacian_.outerIndexPtr();
   for (std::size_t j = 0; j < boundary_band_.size(); ++j) {
     const Eigen::Index i = boundary_band_[j];
     if (i < split_.first() || i >= split_.end()) continue;

@@ -16,7 +16,8 @@
 // the diagonal), so K's values are a0/dt on the diagonal plus
 //   -nu L_ab + Dx_ab w_x,b + Dy_ab w_y,b
 // entry by entry, and A's values are a fixed linear map of K's
-// (A.values = T K.values, T built once from E). A step costs a few passes
+// (A.values = T K.values, T built once from E; off the rows that reach a
+// wall, inlet or dummy A's row is K's own). A step costs a few passes
 // over the pair list, then BiCGSTAB with the diagonal of A as preconditioner,
 // for the correction from the previous values. (An incomplete LU, Eigen's
 // ILUT, cut the iterations from about 28 to 4 at CFL 8 on the 110 x 110
@@ -100,7 +101,8 @@ class ImplicitMomentum {
   std::vector<Eigen::Index> boundary_band_;  // unknowns whose row of K sees a wall, inlet or dummy (K g there only)
   std::vector<double> band_offset_u_, band_offset_v_;  // K g_u, K g_v there, from the last assemble (this rank's rows)
   SparseMatrix A_;                       // S_M K E, pattern fixed
-  SparseMatrix T_;                       // A.values = T K.values (K's values indexed as L's)
+  SparseMatrix T_;                       // A.values = T K.values on the band's rows (K's values indexed as L's)
+  std::vector<int> band_t_first_;        // T's row of each band row's first entry of A
   struct Krylov;
   std::unique_ptr<Krylov> krylov_;
   Eigen::VectorXd x_, rhs_, r0_;
