@@ -226,7 +226,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
   n_ = A_.rows();
   residual_rows_ = A_;  // this rank's rows alone on several ranks (the others were pruned above)
   residual_rows_.makeCompressed();
-  A_ = Matrix();
+  Matrix().swap(A_);  // frees A's storage (assigning an empty matrix would keep its allocation)
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
