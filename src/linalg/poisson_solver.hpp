@@ -63,7 +63,9 @@ class PoissonSolver {
   // mean_weights: empty when A is nonsingular (a pressure boundary exists);
   // otherwise the weights of the zero-mean condition (sum to 1).
   // rows: with a PETSc solver, the unknowns each rank owns (default PETSc's
-  // split); the Eigen solvers own every row.
+  // split); the Eigen solvers own every row and refuse a distributed split.
+  // On several ranks A need hold only this rank's rows; any other
+  // rows are dropped.
   PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& options, Eigen::VectorXd mean_weights,
                 const RowSplit& rows = {});
   ~PoissonSolver();
