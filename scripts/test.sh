@@ -13,7 +13,10 @@
 # slow unwinder, which the other tests are spared. Of the multi-rank tests
 # the sanitizers run the 2-rank PETSc tests (22 s); the 3-rank ones and the
 # whole-run comparison (MpiRun, 63 s here) run in Release only, which keeps
-# CI under 15 minutes (14 min 57 s from a fresh clone with them).
+# CI under 15 minutes (13 min 2 s to 14 min 42 s from a fresh clone, as the
+# machine's speed varies). Each test that starts PETSc costs about 6 s here
+# under the sanitizers (MPI's start-up and the slow unwinder), so only those
+# that do are in that set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,7 +29,7 @@ cmake --build build-sanitize -j"$(nproc)" --target eisph_tests eisph
 # (lisph's default pressure solve is PETSc's amg: its tests, and any test that
 # makes a lisph solver, start PETSc; RowSplit: the row split starts PETSc;
 # Mpi*: the multi-rank tests, under mpirun)
-petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi|RowSplit\.|OperatorRows\.|BodyForceEvaluation\.LagrangianSolversRefuseAFieldForce)'
+petsc_tests='^(PetscPressure\.|PetscCavityRun\.|KrylovPressure\.|LagrangianCouette\.Lisph|LagrangianCavity\.Lisph|RunBlowup\.MovingParticles|Mpi|RowSplit\.|OperatorRows\.EachRank|BodyForceEvaluation\.LagrangianSolversRefuseAFieldForce)'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   ctest --test-dir build-sanitize --output-on-failure -j2 -E "^(CavityRe100|LagrangianCavityLong)\.|$petsc_tests"
