@@ -230,6 +230,17 @@ void PetscVector::assign(const Eigen::VectorXd& x) {
   petsc_check(VecRestoreArray(vec_, &a), "VecRestoreArray");
 }
 
+void PetscVector::copy_rows_to(Eigen::VectorXd& x) const {
+  PetscInt first = 0, end = 0, size = 0;
+  petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");
+  petsc_check(VecGetSize(vec_, &size), "VecGetSize");
+  if (x.size() != size) throw std::invalid_argument("PetscVector: size mismatch");
+  const PetscScalar* a = nullptr;
+  petsc_check(VecGetArrayRead(vec_, &a), "VecGetArrayRead");
+  for (PetscInt i = first; i < end; ++i) x[i] = a[i - first];
+  petsc_check(VecRestoreArrayRead(vec_, &a), "VecRestoreArrayRead");
+}
+
 void PetscVector::copy_to(Eigen::VectorXd& x) {
   PetscInt first = 0, end = 0, size = 0;
   petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");

@@ -87,6 +87,8 @@ class PetscVector {
 
   void assign(const Eigen::VectorXd& x);   // the rank's rows of x
   void copy_to(Eigen::VectorXd& x);        // every row, on every rank (x resized to the global size)
+  // The rank's rows into x's same rows (x of the global size; the others untouched).
+  void copy_rows_to(Eigen::VectorXd& x) const;
   Vec get() const { return vec_; }
 
  private:

@@ -9,6 +9,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 
+#include "linalg/petsc_error.hpp"
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
 #include "linalg/petsc_session.hpp"
@@ -21,6 +22,9 @@ class PoissonSolverBackend {
  public:
   virtual ~PoissonSolverBackend() = default;
   virtual int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) = 0;  // returns iterations
+  // The rank's rows of -M q (M the solved matrix) into y's same rows, with
+  // the backend's own copy of M; false if it keeps none to multiply with.
+  virtual bool multiply_rows(const Eigen::VectorXd&, Eigen::VectorXd&) { return false; }
 };
 
 namespace {
@@ -83,6 +87,13 @@ class PetscBackend final : public PoissonSolverBackend {
                const PetscNullSpace& null_space = {})
       : matrix_(Matrix(-M), layout), krylov_(matrix_, options, null_space) {}
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override { return krylov_.solve(-b, q); }
+  // PETSc's copy is of -M, so that no second copy is kept.
+  bool multiply_rows(const Eigen::VectorXd& q, Eigen::VectorXd& y) override {
+    in_.assign(q);
+    petsc_check(MatMult(matrix_.get(), in_.get(), out_.get()), "MatMult");
+    out_.copy_rows_to(y);
+    return true;
+  }
   // x with M^T x = b.
   Eigen::VectorXd solve_transpose(const Eigen::VectorXd& b) {
     Eigen::VectorXd x;
@@ -93,6 +104,7 @@ class PetscBackend final : public PoissonSolverBackend {
  private:
   PetscMatrix matrix_;
   PetscKrylov krylov_;
+  PetscVector in_{matrix_}, out_{matrix_};  // multiply_rows'
 };
 
 using Bicgstab = Eigen::BiCGSTAB<Matrix, Eigen::IncompleteLUT<double>>;
@@ -224,8 +236,15 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     left_null_ /= left_null_.dot(shift_);  // y.z = 1
   }
   n_ = A_.rows();
-  residual_rows_ = A_;  // this rank's rows alone on several ranks (the others were pruned above)
-  residual_rows_.makeCompressed();
+  if (petsc != nullptr) {
+    // The residual through PETSc's copy of the solved matrix; with a pinned
+    // row, that row of A is kept apart (on the rank that owns it).
+    petsc_residual_ = true;
+    if (row_pinned_ && pinned_ >= split_.first() && pinned_ < split_.end()) pinned_row_ = A_.row(pinned_);
+  } else {
+    residual_rows_ = A_;  // the Eigen solvers: one rank, every row
+    residual_rows_.makeCompressed();
+  }
   Matrix().swap(A_);  // frees A's storage (assigning an empty matrix would keep its allocation)
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -260,7 +279,16 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
   if (row_pinned_) system_b[pinned_] = 0.0;
   stats.iterations = impl_->solve(system_b, q);
   if (singular()) q.array() -= mean_weights_.dot(q);
-  const Eigen::VectorXd r = residual_rows_.middleRows(split_.first(), split_.size()) * q - b.segment(split_.first(), split_.size());
+  Eigen::VectorXd r;  // this rank's rows of A q - b
+  if (petsc_residual_) {
+    work_.setZero(q.size());
+    impl_->multiply_rows(q, work_);  // -M q: M = A but for a pinned row
+    r = -work_.segment(split_.first(), split_.size()) - b.segment(split_.first(), split_.size());
+    if (row_pinned_ && pinned_ >= split_.first() && pinned_ < split_.end())
+      r[pinned_ - split_.first()] = pinned_row_.dot(q) - b[pinned_];
+  } else {
+    r = residual_rows_ * q - b;
+  }
   stats.residual = std::sqrt(split_.sum(r.squaredNorm())) / b.norm();
   if (!q.allFinite()) throw std::runtime_error("pressure solver: non-finite solution");
   return stats;

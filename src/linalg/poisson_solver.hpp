@@ -85,12 +85,16 @@ class PoissonSolver {
  private:
   Matrix A_;       // during set-up only (freed at its end: the backend holds its own copy)
   Eigen::Index n_ = 0;  // unknowns
-  // The residual's rows: A, which on several ranks keeps only the rows of
-  // this rank's block of the unknowns (the given split or PETSc's with a
-  // PETSc solver, all of them with Eigen's), so that each rank checks its
-  // share and one sum gives |A q - b|.
+  // This rank's block of the unknowns (the given split or PETSc's with a
+  // PETSc solver, all of them with Eigen's): each rank checks its share of
+  // the residual and one sum gives |A q - b|. With a PETSc solver the
+  // product is PETSc's, with its own copy of the solved matrix (and A's
+  // pinned row, kept apart on its rank); with Eigen's, residual_rows_ is A.
   RowSplit split_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> residual_rows_;
+  Eigen::SparseVector<double> pinned_row_;
+  bool petsc_residual_ = false;  // the residual through the backend's PETSc matrix
+  Eigen::VectorXd work_;
   Matrix lagged_;  // cg: A - A_s, applied to the previous solution
   Eigen::VectorXd mean_weights_, left_null_, shift_;
   int pinned_ = -1;         // the unknown whose row is pinned (singular A)
