@@ -397,7 +397,7 @@ TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
   for (const auto& [mine, reference] : operators) {
     ASSERT_EQ(mine->rows(), reference->rows());
     for (Eigen::Index a = 0; a < mine->rows(); ++a) {
-      const bool owned = a >= split.first() && a < split.end();
+      const bool owned = split.owns(a);
       const Eigen::Index length = mine->outerIndexPtr()[a + 1] - mine->outerIndexPtr()[a];
       if (!owned) {
         ASSERT_EQ(length, 0) << "row " << a << " is another rank's";

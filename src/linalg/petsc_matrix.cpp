@@ -246,19 +246,18 @@ void PetscVector::copy_to(Eigen::VectorXd& x) {
   petsc_check(VecGetOwnershipRange(vec_, &first, &end), "VecGetOwnershipRange");
   petsc_check(VecGetSize(vec_, &size), "VecGetSize");
   if (x.size() != size) x.resize(size);
-  Vec source = vec_;
-  if (end - first < size) {  // several ranks: gather the whole vector here
-    if (to_all_ == nullptr) petsc_check(VecScatterCreateToAll(vec_, &to_all_, &whole_), "VecScatterCreateToAll");
-    petsc_check(VecScatterBegin(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
-    petsc_check(VecScatterEnd(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
-    source = whole_;
-    first = 0;
-    end = size;
+  if (end - first == size) {  // one rank: its rows are every row
+    copy_rows_to(x);
+    return;
   }
+  // Several ranks: gather the whole vector here.
+  if (to_all_ == nullptr) petsc_check(VecScatterCreateToAll(vec_, &to_all_, &whole_), "VecScatterCreateToAll");
+  petsc_check(VecScatterBegin(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+  petsc_check(VecScatterEnd(to_all_, vec_, whole_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
   const PetscScalar* a = nullptr;
-  petsc_check(VecGetArrayRead(source, &a), "VecGetArrayRead");
-  for (PetscInt i = first; i < end; ++i) x[i] = a[i - first];
-  petsc_check(VecRestoreArrayRead(source, &a), "VecRestoreArrayRead");
+  petsc_check(VecGetArrayRead(whole_, &a), "VecGetArrayRead");
+  for (PetscInt i = 0; i < size; ++i) x[i] = a[i];
+  petsc_check(VecRestoreArrayRead(whole_, &a), "VecRestoreArrayRead");
 }
 
 }  // namespace eisph

@@ -33,7 +33,7 @@ namespace {
 // space. (With A's rows by ranks, on the rank that owns row k.)
 Matrix pin_row(const Matrix& A, int k, const RowSplit& rows = {}) {
   Eigen::SparseMatrix<double, Eigen::RowMajor> pinned = A;
-  if (rows.rows() != 0 && (k < rows.first() || k >= rows.end())) return Matrix(pinned);
+  if (rows.rows() != 0 && !rows.owns(k)) return Matrix(pinned);
   pinned.row(k) *= 0.0;
   pinned.coeffRef(k, k) = 1.0;
   pinned.prune(0.0);
@@ -156,7 +156,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
   split_ = !petsc_kind ? RowSplit::whole(A_.rows()) : rows.rows() != 0 ? rows : RowSplit(A_.rows());
   // On several ranks each keeps its own rows of A alone (a replicated A loses the others).
   if (split_.distributed())
-    A_.prune([&](Eigen::Index row, Eigen::Index, double) { return row >= split_.first() && row < split_.end(); });
+    A_.prune([&](Eigen::Index row, Eigen::Index, double) { return split_.owns(row); });
   const bool is_cg = settings.kind == PressureSolver::cg;
   // amg and gamg take the singular matrix with PETSc's null spaces; the rest pin a row.
   const bool null_spaces = settings.kind == PressureSolver::amg || settings.kind == PressureSolver::gamg;
@@ -240,7 +240,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     // The residual through PETSc's copy of the solved matrix; with a pinned
     // row, that row of A is kept apart (on the rank that owns it).
     petsc_residual_ = true;
-    if (row_pinned_ && pinned_ >= split_.first() && pinned_ < split_.end()) pinned_row_ = A_.row(pinned_);
+    if (row_pinned_ && split_.owns(pinned_)) pinned_row_ = A_.row(pinned_);
   } else {
     residual_rows_ = A_;  // the Eigen solvers: one rank, every row
     residual_rows_.makeCompressed();
@@ -284,8 +284,7 @@ PoissonSolveStats PoissonSolver::solve(Eigen::VectorXd b, Eigen::VectorXd& q) {
     work_.setZero(q.size());
     impl_->multiply_rows(q, work_);  // -M q: M = A but for a pinned row
     r = -work_.segment(split_.first(), split_.size()) - b.segment(split_.first(), split_.size());
-    if (row_pinned_ && pinned_ >= split_.first() && pinned_ < split_.end())
-      r[pinned_ - split_.first()] = pinned_row_.dot(q) - b[pinned_];
+    if (row_pinned_ && split_.owns(pinned_)) r[pinned_ - split_.first()] = pinned_row_.dot(q) - b[pinned_];
   } else {
     r = residual_rows_ * q - b;
   }

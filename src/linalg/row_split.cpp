@@ -101,19 +101,13 @@ RowSplit RowSplit::following(const RowSplit& parent, const std::vector<int>& par
   return split;
 }
 
-void RowSplit::gather(Eigen::VectorXd& x) const {
-  if (x.size() != rows_) throw std::invalid_argument("RowSplit::gather: size mismatch");
-  if (!distributed()) return;
-  mpi_check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, x.data(), counts_.data(), offsets_.data(), MPI_DOUBLE,
-                           PETSC_COMM_WORLD),
-            "MPI_Allgatherv");
-}
+void RowSplit::gather(Eigen::VectorXd& x) const { gather(x.data(), x.size()); }
+void RowSplit::gather(std::vector<double>& x) const { gather(x.data(), static_cast<Eigen::Index>(x.size())); }
 
-void RowSplit::gather(std::vector<double>& x) const {
-  Eigen::Map<Eigen::VectorXd> whole(x.data(), static_cast<Eigen::Index>(x.size()));
-  if (whole.size() != rows_) throw std::invalid_argument("RowSplit::gather: size mismatch");
+void RowSplit::gather(double* x, Eigen::Index size) const {
+  if (size != rows_) throw std::invalid_argument("RowSplit::gather: size mismatch");
   if (!distributed()) return;
-  mpi_check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, x.data(), counts_.data(), offsets_.data(), MPI_DOUBLE,
+  mpi_check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, x, counts_.data(), offsets_.data(), MPI_DOUBLE,
                            PETSC_COMM_WORLD),
             "MPI_Allgatherv");
 }

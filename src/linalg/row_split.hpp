@@ -44,6 +44,7 @@ class RowSplit {
   Eigen::Index first() const { return first_; }  // this rank's block [first, end)
   Eigen::Index end() const { return end_; }
   Eigen::Index size() const { return end_ - first_; }
+  bool owns(Eigen::Index row) const { return row >= first_ && row < end_; }  // in this rank's block
   bool distributed() const { return counts_.size() > 1; }
 
   // x (size rows()): every rank's block of x into every rank's x.
@@ -58,6 +59,7 @@ class RowSplit {
 
  private:
   Eigen::Index rows_ = 0, first_ = 0, end_ = 0;
+  void gather(double* x, Eigen::Index size) const;
   std::vector<int> counts_, offsets_;  // each rank's block (several ranks only)
 };
 

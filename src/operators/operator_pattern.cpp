@@ -14,7 +14,7 @@ OperatorPattern::OperatorPattern(const ParticleSet& particles, const NeighbourPa
   // Entries per column (the pairs pointing at it, and its own diagonal).
   std::vector<int> column_start(n + 1, 0);
   for (std::size_t a = 0; a < n; ++a) {
-    if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+    if (!has_row(particles, pairs, a)) continue;
     outer_[a + 1] = static_cast<int>(pairs.offset[a + 1] - pairs.offset[a]) + 1;
     ++column_start[a + 1];
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k)
@@ -32,7 +32,7 @@ OperatorPattern::OperatorPattern(const ParticleSet& particles, const NeighbourPa
   {
     std::vector<int> fill(column_start.begin(), column_start.end() - 1);
     for (std::size_t a = 0; a < n; ++a) {
-      if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+      if (!has_row(particles, pairs, a)) continue;
       const int row = static_cast<int>(a);
       by_column[static_cast<std::size_t>(fill[a]++)] = {row, -1 - row};
       for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k)

@@ -41,7 +41,7 @@ SparseMatrix assemble(const ParticleSet& particles, const NeighbourPairs& pairs,
                       PairCoefficients coefficients) {
   std::vector<double> values(pattern.entries());
   for (std::size_t a = 0; a < particles.size(); ++a) {
-    if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+    if (!has_row(particles, pairs, a)) continue;
     double diagonal = 0;
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
       const auto [off, diag] = coefficients(k, static_cast<std::size_t>(pairs.neighbour[k]));
@@ -179,7 +179,7 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
   std::vector<double> basis[3];  // quadratic: the row's three tensor parts, one row at a time
   if (correction != LaplacianCorrection::none)
     for (std::size_t a = 0; a < particles.size(); ++a) {
-      if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+      if (!has_row(particles, pairs, a)) continue;
       const std::size_t begin = pairs.offset[a], n = pairs.offset[a + 1] - begin;
       if (n == 0) continue;
       double* row = c.data() + begin;
@@ -234,7 +234,7 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
 
 void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pairs, double h_over_dx) {
   for (std::size_t a = 0; a < particles.size(); ++a) {
-    if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+    if (!has_row(particles, pairs, a)) continue;
     double number_density = QuarticKernel(smoothing_length(particles, a, h_over_dx)).value(0.0);  // W_aa
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) number_density += pairs.w[k];
     particles.volume[a] = 1.0 / number_density;
@@ -244,7 +244,7 @@ void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pai
 std::size_t correct_kernel_gradients(const ParticleSet& particles, NeighbourPairs& pairs) {
   std::size_t uncorrected = 0;
   for (std::size_t a = 0; a < particles.size(); ++a) {
-    if (!carries_equations(particles.kind[a]) || !pairs.searched(a)) continue;
+    if (!has_row(particles, pairs, a)) continue;
     Moment L;  // M^{-1}, M = sum_b V_b grad_a W_ab (x) (x_b - x_a)
     if (!inverse_moment(particles, pairs, a, L)) {
       ++uncorrected;

@@ -114,5 +114,10 @@ std::size_t correct_kernel_gradients(const ParticleSet& particles, NeighbourPair
 
 // True where a particle carries equations (a row of the operators).
 inline bool carries_equations(ParticleKind kind) { return kind != ParticleKind::dummy; }
+// Particle a has a row in the operators built from `pairs`: it carries
+// equations, and its row was searched (a search by rows leaves the others').
+inline bool has_row(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a) {
+  return carries_equations(particles.kind[a]) && pairs.searched(a);
+}
 
 }  // namespace eisph

@@ -169,7 +169,7 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
   const Eigen::VectorXd& g_v = boundary_.velocity_offset_v();
   for (std::size_t j = 0; j < boundary_band_.size(); ++j) {
     const Eigen::Index i = boundary_band_[j];
-    if (i < split_.first() || i >= split_.end()) continue;
+    if (!split_.owns(i)) continue;
     const int a = momentum_[static_cast<std::size_t>(i)];
     const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(a)]);
     double ku = 0, kv = 0;
@@ -207,7 +207,7 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   for (Eigen::Index i = first; i < split_.end(); ++i) rhs_[i] = b[momentum_[static_cast<std::size_t>(i)]];
   for (std::size_t j = 0; j < boundary_band_.size(); ++j) {  // K g: g is zero on the momentum particles
     const Eigen::Index i = boundary_band_[j];
-    if (i >= first && i < split_.end()) rhs_[i] -= band_offset[j];
+    if (split_.owns(i)) rhs_[i] -= band_offset[j];
   }
   // The correction from the previous values: A dx = b - A x0, solved to a
   // tolerance relative to that initial residual (the change a step makes),
