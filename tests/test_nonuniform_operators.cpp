@@ -368,6 +368,8 @@ TEST(OperatorRows, SearchByRowsGivesTheWholeSearchsRows) {
 // correction) and the symmetric G equal to the whole build's bit for bit,
 // every other row empty; the pair and uncorrected-row counts are the whole
 // set's. On one rank the split is the whole set and the build is the whole one.
+// The same for the build in blocks of 37 rows, which keeps no pairs (a block
+// size that divides no rank's rows, so the last block of each is short).
 TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
   petsc_require();
   const ParticleSet particles = jittered_graded_lattice(20);
@@ -375,7 +377,7 @@ TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
   kernel.h_over_dx = h_over_dx;
   kernel.gradient_correction = GradientCorrection::linear;
   kernel.laplacian_correction = LaplacianCorrection::quadratic;
-  ParticleSet whole_set = particles, row_set = particles;
+  ParticleSet whole_set = particles, row_set = particles, block_set = particles;
   const SphOperators whole = build_sph_operators(whole_set, kernel, PressureGradient::symmetric);
   const std::vector<int> counts = count_neighbours(particles, h_over_dx);
   std::vector<double> weights(particles.size(), 1.0);
@@ -385,32 +387,40 @@ TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
   EXPECT_EQ(split.distributed(), process_count() > 1);
   const SphOperators rows = build_sph_operators(row_set, kernel, PressureGradient::symmetric,
                                                 VolumeRule::kernel_sum_if_non_uniform, split);
-  EXPECT_EQ(rows.pair_count, whole.pair_count);
-  EXPECT_EQ(rows.uncorrected_rows, whole.uncorrected_rows);
-  for (std::size_t a = 0; a < particles.size(); ++a) ASSERT_EQ(row_set.volume[a], whole_set.volume[a]) << "particle " << a;
-  const std::pair<const SparseMatrix*, const SparseMatrix*> operators[] = {
-      {&rows.laplacian, &whole.laplacian},
-      {&rows.divergence.x, &whole.divergence.x},
-      {&rows.divergence.y, &whole.divergence.y},
-      {&rows.symmetric_gradient.x, &whole.symmetric_gradient.x},
-      {&rows.symmetric_gradient.y, &whole.symmetric_gradient.y}};
-  for (const auto& [mine, reference] : operators) {
-    ASSERT_EQ(mine->rows(), reference->rows());
-    for (Eigen::Index a = 0; a < mine->rows(); ++a) {
-      const bool owned = split.owns(a);
-      const Eigen::Index length = mine->outerIndexPtr()[a + 1] - mine->outerIndexPtr()[a];
-      if (!owned) {
-        ASSERT_EQ(length, 0) << "row " << a << " is another rank's";
-        continue;
-      }
-      ASSERT_EQ(length, reference->outerIndexPtr()[a + 1] - reference->outerIndexPtr()[a]) << "row " << a;
-      for (Eigen::Index i = 0; i < length; ++i) {
-        ASSERT_EQ(mine->innerIndexPtr()[mine->outerIndexPtr()[a] + i], reference->innerIndexPtr()[reference->outerIndexPtr()[a] + i]);
-        ASSERT_EQ(mine->valuePtr()[mine->outerIndexPtr()[a] + i], reference->valuePtr()[reference->outerIndexPtr()[a] + i])
-            << "row " << a;
+  const SphOperators blocks = build_sph_operators_in_blocks(block_set, kernel, PressureGradient::symmetric,
+                                                            VolumeRule::kernel_sum_if_non_uniform, split, 37);
+  EXPECT_EQ(blocks.pairs.size(), 0u);
+  const std::pair<const SphOperators*, const ParticleSet*> builds[] = {{&rows, &row_set}, {&blocks, &block_set}};
+  for (const auto& [build, set] : builds) {
+    EXPECT_EQ(build->pair_count, whole.pair_count);
+    EXPECT_EQ(build->uncorrected_rows, whole.uncorrected_rows);
+    for (std::size_t a = 0; a < particles.size(); ++a) ASSERT_EQ(set->volume[a], whole_set.volume[a]) << "particle " << a;
+    const std::pair<const SparseMatrix*, const SparseMatrix*> operators[] = {
+        {&build->laplacian, &whole.laplacian},
+        {&build->divergence.x, &whole.divergence.x},
+        {&build->divergence.y, &whole.divergence.y},
+        {&build->symmetric_gradient.x, &whole.symmetric_gradient.x},
+        {&build->symmetric_gradient.y, &whole.symmetric_gradient.y}};
+    for (const auto& [mine, reference] : operators) {
+      ASSERT_EQ(mine->rows(), reference->rows());
+      ASSERT_TRUE(mine->isCompressed());
+      for (Eigen::Index a = 0; a < mine->rows(); ++a) {
+        const bool owned = split.owns(a);
+        const Eigen::Index length = mine->outerIndexPtr()[a + 1] - mine->outerIndexPtr()[a];
+        if (!owned) {
+          ASSERT_EQ(length, 0) << "row " << a << " is another rank's";
+          continue;
+        }
+        ASSERT_EQ(length, reference->outerIndexPtr()[a + 1] - reference->outerIndexPtr()[a]) << "row " << a;
+        for (Eigen::Index i = 0; i < length; ++i) {
+          ASSERT_EQ(mine->innerIndexPtr()[mine->outerIndexPtr()[a] + i], reference->innerIndexPtr()[reference->outerIndexPtr()[a] + i]);
+          ASSERT_EQ(mine->valuePtr()[mine->outerIndexPtr()[a] + i], reference->valuePtr()[reference->outerIndexPtr()[a] + i])
+              << "row " << a;
+        }
       }
     }
   }
+  EXPECT_TRUE(same_pattern(blocks.laplacian, blocks.divergence.x));
 }
 
 }  // namespace

@@ -14,14 +14,12 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticK
   return find_neighbour_pairs(particles, kernel.h() / particles.dx);
 }
 
-namespace {
-
 // The cell list of the particles: cells a little wider than the largest
 // support, the particles bucketed by cell (a counting sort), their positions
 // and smoothing lengths in cell order, so that a cell's candidates are read
 // in sequence. candidates(a, f) calls f(rx, ry, r2, h_ab, b) for every
 // neighbour b != a of particle a with r_ab < 2.5 h_ab.
-class CellList {
+class NeighbourSearch::CellList {
  public:
   CellList(const ParticleSet& particles, double h_over_dx)
       : particles_(particles), h_over_dx_(h_over_dx), uniform_(particles.uniform()),
@@ -139,33 +137,44 @@ class CellList {
   std::vector<std::size_t> row_;  // the cell-order slots of a particle's pairs
 };
 
-}  // namespace
+NeighbourSearch::NeighbourSearch(const ParticleSet& particles, double h_over_dx)
+    : particles_(particles), h_over_dx_(h_over_dx),
+      cells_(particles.size() > 0 ? std::make_unique<CellList>(particles, h_over_dx) : nullptr) {}
+
+NeighbourSearch::~NeighbourSearch() = default;
 
 NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_dx) {
   return find_neighbour_pairs(particles, h_over_dx, 0, particles.size());
 }
 
 std::vector<int> count_neighbours(const ParticleSet& particles, double h_over_dx) {
-  std::vector<int> counts(particles.size(), 0);
-  if (particles.size() == 0) return counts;
-  CellList cells(particles, h_over_dx);
-  for (std::size_t a = 0; a < particles.size(); ++a)
-    cells.candidates(a, [&](double, double, double, double, int) { ++counts[a]; });
-  return counts;
+  return NeighbourSearch(particles, h_over_dx).counts(0, particles.size());
 }
 
 NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, double h_over_dx, std::size_t first_row,
                                     std::size_t end_row) {
-  const std::size_t n = particles.size();
+  return NeighbourSearch(particles, h_over_dx).pairs(first_row, end_row);
+}
+
+std::vector<int> NeighbourSearch::counts(std::size_t first_row, std::size_t end_row) {
+  if (first_row > end_row || end_row > particles_.size()) throw std::invalid_argument("neighbour search: rows out of range");
+  std::vector<int> counts(particles_.size(), 0);
+  for (std::size_t a = first_row; a < end_row; ++a)
+    cells_->candidates(a, [&](double, double, double, double, int) { ++counts[a]; });
+  return counts;
+}
+
+NeighbourPairs NeighbourSearch::pairs(std::size_t first_row, std::size_t end_row) {
+  const std::size_t n = particles_.size();
   if (first_row > end_row || end_row > n) throw std::invalid_argument("neighbour search: rows out of range");
   NeighbourPairs pairs;
   pairs.offset.assign(n + 1, 0);
   pairs.first_row = first_row;
   pairs.end_row = end_row;
   if (n == 0) return pairs;
-  CellList cells(particles, h_over_dx);
-  const bool uniform = particles.uniform();
-
+  CellList& cells = *cells_;
+  const bool uniform = particles_.uniform();
+  const double h_over_dx = h_over_dx_;
   // First the pairs within the support (b, x_ab, r_ab^2 in r, h_ab), row by
   // row; then, in a loop of independent iterations, r_ab, W_ab and
   // grad_a W_ab. Room reserved for as many pairs per particle as a lattice of

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "kernel/quartic_kernel.hpp"
@@ -40,6 +41,28 @@ struct NeighbourPairs {
   std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t size() const { return neighbour.size(); }
   bool searched(std::size_t a) const { return a >= first_row && a < end_row; }
+};
+
+// The search itself, kept for several blocks of rows: the cell list of every
+// particle (cells just wider than the largest support 2.5 h_ab, about 30
+// bytes a particle) is made once, and each call searches the rows asked for.
+class NeighbourSearch {
+ public:
+  NeighbourSearch(const ParticleSet& particles, double h_over_dx);
+  ~NeighbourSearch();
+  NeighbourSearch(const NeighbourSearch&) = delete;
+  NeighbourSearch& operator=(const NeighbourSearch&) = delete;
+
+  // The pairs of the rows [first_row, end_row); the other rows are empty.
+  NeighbourPairs pairs(std::size_t first_row, std::size_t end_row);
+  // The number of pairs of each of the rows [first_row, end_row) (0 elsewhere), none stored.
+  std::vector<int> counts(std::size_t first_row, std::size_t end_row);
+
+ private:
+  class CellList;
+  const ParticleSet& particles_;
+  double h_over_dx_;
+  std::unique_ptr<CellList> cells_;  // null for an empty set
 };
 
 // Cell-list search, O(N), cells just wider than the largest support 2.5 h_ab.

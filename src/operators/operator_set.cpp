@@ -1,5 +1,6 @@
 #include "operators/operator_set.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "operators/operator_pattern.hpp"
@@ -34,6 +35,88 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
   // The difference gradient's matrices are the divergence's (sph_operators.hpp).
   if (gradient_form == PressureGradient::symmetric)
     ops.symmetric_gradient = build_symmetric_gradient(particles, ops.pairs, pattern);
+  return ops;
+}
+
+namespace {
+
+// Matrices of N rows whose row a will hold `entries[a]` entries, every value
+// still to be written (build_sph_operators_in_blocks).
+SparseMatrix allocated_matrix(const std::vector<int>& entries) {
+  const auto n = static_cast<Eigen::Index>(entries.size());
+  SparseMatrix m(n, n);
+  long total = 0;
+  for (const int e : entries) total += e;
+  m.resizeNonZeros(static_cast<Eigen::Index>(total));
+  int* outer = m.outerIndexPtr();
+  outer[0] = 0;
+  for (Eigen::Index a = 0; a < n; ++a) outer[a + 1] = outer[a] + entries[static_cast<std::size_t>(a)];
+  return m;
+}
+
+// Rows [first, end) of `block` (the same rows, the others empty) into `whole`.
+void copy_rows(const SparseMatrix& block, std::size_t first, std::size_t end, SparseMatrix& whole) {
+  const int* from = block.outerIndexPtr();
+  const int* to = whole.outerIndexPtr();
+  const auto begin = static_cast<std::size_t>(from[first]), stop = static_cast<std::size_t>(from[end]);
+  if (stop - begin != static_cast<std::size_t>(to[end] - to[first]))
+    throw std::logic_error("build_sph_operators_in_blocks: a block's rows do not have the counted entries");
+  std::copy(block.innerIndexPtr() + begin, block.innerIndexPtr() + stop, whole.innerIndexPtr() + to[first]);
+  std::copy(block.valuePtr() + begin, block.valuePtr() + stop, whole.valuePtr() + to[first]);
+}
+
+}  // namespace
+
+SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const OperatorOptions& kernel,
+                                           PressureGradient gradient_form, VolumeRule volumes, const RowSplit& rows,
+                                           std::size_t block_rows) {
+  if (rows.rows() != 0 && rows.rows() != static_cast<Eigen::Index>(particles.size()))
+    throw std::invalid_argument("build_sph_operators_in_blocks: the row split is not one of the particles");
+  if (block_rows == 0) throw std::invalid_argument("build_sph_operators_in_blocks: blocks of no rows");
+  const std::size_t n = particles.size();
+  const auto first = rows.rows() != 0 ? static_cast<std::size_t>(rows.first()) : 0;
+  const auto end = rows.rows() != 0 ? static_cast<std::size_t>(rows.end()) : n;
+  NeighbourSearch search(particles, kernel.h_over_dx);
+  const auto for_each_block = [&](auto&& build) {
+    for (std::size_t b = first; b < end; b += block_rows) build(search.pairs(b, std::min(end, b + block_rows)));
+  };
+  if (volumes == VolumeRule::kernel_sum_if_non_uniform && !particles.uniform()) {
+    for_each_block([&](const NeighbourPairs& pairs) { assign_kernel_sum_volumes(particles, pairs, kernel.h_over_dx); });
+    if (rows.distributed()) rows.gather(particles.volume);  // the neighbours' V_b, from the ranks that own them
+  }
+  // Row a: its neighbours and its diagonal, where it carries equations.
+  std::vector<int> entries = search.counts(first, end);
+  for (std::size_t a = 0; a < n; ++a)
+    entries[a] = a >= first && a < end && carries_equations(particles.kind[a]) ? entries[a] + 1 : 0;
+  SphOperators ops;
+  ops.laplacian = allocated_matrix(entries);
+  ops.divergence.x = allocated_matrix(entries);
+  ops.divergence.y = allocated_matrix(entries);
+  const bool symmetric = gradient_form == PressureGradient::symmetric;
+  if (symmetric) {
+    ops.symmetric_gradient.x = allocated_matrix(entries);
+    ops.symmetric_gradient.y = allocated_matrix(entries);
+  }
+  std::vector<int>().swap(entries);
+  std::size_t pairs = 0, uncorrected = 0;
+  for_each_block([&](NeighbourPairs block) {
+    const std::size_t b0 = block.first_row, b1 = block.end_row;
+    pairs += block.size();
+    const OperatorPattern pattern(particles, block);
+    copy_rows(build_laplacian(particles, block, pattern, kernel.eta_over_h, kernel.laplacian_correction), b0, b1,
+              ops.laplacian);
+    if (kernel.gradient_correction == GradientCorrection::linear) uncorrected += correct_kernel_gradients(particles, block);
+    const VectorOperator divergence = build_divergence(particles, block, pattern);
+    copy_rows(divergence.x, b0, b1, ops.divergence.x);
+    copy_rows(divergence.y, b0, b1, ops.divergence.y);
+    if (symmetric) {
+      const VectorOperator gradient = build_symmetric_gradient(particles, block, pattern);
+      copy_rows(gradient.x, b0, b1, ops.symmetric_gradient.x);
+      copy_rows(gradient.y, b0, b1, ops.symmetric_gradient.y);
+    }
+  });
+  ops.pair_count = static_cast<std::size_t>(rows.sum(static_cast<double>(pairs)));
+  ops.uncorrected_rows = static_cast<std::size_t>(rows.sum(static_cast<double>(uncorrected)));
   return ops;
 }
 

@@ -10,7 +10,9 @@
 //   5. D (eq. 17, also the conservative convection) and G (the difference
 //      form, or the paper's symmetric eq. 16)
 // Steps 3 and 5 write their values into one sparsity computed once from the
-// pairs (operator_pattern.hpp); the difference G is D's matrices.
+// pairs (operator_pattern.hpp); the difference G is D's matrices. Each step
+// reads only its own row's pairs, so the rows can be built a block at a time
+// (build_sph_operators_in_blocks, for a solver that needs no pairs after).
 //
 // By rows (several MPI ranks): each rank searches the pairs of its block of
 // the particles alone (every particle is a candidate neighbour) and builds
@@ -59,5 +61,18 @@ void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kerne
 SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& kernel,
                                  PressureGradient gradient_form,
                                  VolumeRule volumes = VolumeRule::kernel_sum_if_non_uniform, const RowSplit& rows = {});
+
+// The same operators, bit for bit, without the pairs (SphOperators::pairs
+// empty, as after release_pairs): the pairs are searched and used a block of
+// block_rows rows at a time and dropped, so that the set-up holds the
+// matrices and one block's pairs, not every pair (60 bytes a pair, 25-30 a
+// particle: more than L, D and G together). The matrices are allocated once,
+// from a count of every row's neighbours, and each block writes its rows into
+// them. On a non-uniform distribution the volumes of eq. 23 take a first pass
+// over the blocks, since every row reads them at its neighbours.
+SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const OperatorOptions& kernel,
+                                           PressureGradient gradient_form,
+                                           VolumeRule volumes = VolumeRule::kernel_sum_if_non_uniform,
+                                           const RowSplit& rows = {}, std::size_t block_rows = 32768);
 
 }  // namespace eisph

@@ -66,12 +66,11 @@ MomentumSolverOptions momentum_options(const MethodOptions& solver) {
 }
 
 // The operators of the particles without their pairs, which nothing needs
-// once the matrices are built: they would be a fifth of the memory.
+// once the matrices are built: built a block of rows at a time, so that the
+// set-up never holds every pair (they take more memory than the matrices).
 SphOperators operators_without_pairs(ParticleSet& particles, const FlowOptions& options, const RowSplit& rows) {
-  SphOperators ops = build_sph_operators(particles, options.kernel, options.solver.pressure_gradient,
-                                         VolumeRule::kernel_sum_if_non_uniform, rows);
-  ops.release_pairs();
-  return ops;
+  return build_sph_operators_in_blocks(particles, options.kernel, options.solver.pressure_gradient,
+                                       VolumeRule::kernel_sum_if_non_uniform, rows);
 }
 
 }  // namespace
