@@ -395,12 +395,11 @@ TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
     EXPECT_EQ(build->pair_count, whole.pair_count);
     EXPECT_EQ(build->uncorrected_rows, whole.uncorrected_rows);
     for (std::size_t a = 0; a < particles.size(); ++a) ASSERT_EQ(set->volume[a], whole_set.volume[a]) << "particle " << a;
-    const std::pair<const SparseMatrix*, const SparseMatrix*> operators[] = {
-        {&build->laplacian, &whole.laplacian},
-        {&build->divergence.x, &whole.divergence.x},
-        {&build->divergence.y, &whole.divergence.y},
-        {&build->symmetric_gradient.x, &whole.symmetric_gradient.x},
-        {&build->symmetric_gradient.y, &whole.symmetric_gradient.y}};
+    const VectorOperatorView d = build->divergence(), g = build->gradient(), d0 = whole.divergence(), g0 = whole.gradient();
+    const SparseView l(build->laplacian), l0(whole.laplacian);
+    EXPECT_NE(g.x.valuePtr(), d.x.valuePtr());  // the symmetric G, not D
+    const std::pair<const SparseView*, const SparseView*> operators[] = {
+        {&l, &l0}, {&d.x, &d0.x}, {&d.y, &d0.y}, {&g.x, &g0.x}, {&g.y, &g0.y}};
     for (const auto& [mine, reference] : operators) {
       ASSERT_EQ(mine->rows(), reference->rows());
       ASSERT_TRUE(mine->isCompressed());
@@ -420,7 +419,7 @@ TEST(OperatorRows, EachRankBuildsTheWholeOperatorsRows) {
       }
     }
   }
-  EXPECT_TRUE(same_pattern(blocks.laplacian, blocks.divergence.x));
+  EXPECT_TRUE(same_pattern(blocks.laplacian, blocks.divergence().x));
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ TEST(ImplicitMomentum, SolutionSatisfiesTheFullFieldEquationAndTheBoundaryRules)
   const BoundaryConditions boundary(particles, DummyVelocityRule::mirror);
   MomentumSolverOptions options;
   options.tolerance = 1e-12;
-  ImplicitMomentum momentum(ops.laplacian, ops.divergence, boundary, options);
+  ImplicitMomentum momentum(ops.laplacian, ops.divergence(), boundary, options);
   const auto n = static_cast<Eigen::Index>(particles.size());
   // A convecting velocity with both components, boundary rules applied.
   Eigen::VectorXd wx(n), wy(n);
@@ -113,8 +113,8 @@ TEST(ImplicitMomentum, SolutionSatisfiesTheFullFieldEquationAndTheBoundaryRules)
   momentum.solve(bu, bv, u, v);
   // K u by the operators themselves.
   const auto K = [&](const Eigen::VectorXd& phi) {
-    return Eigen::VectorXd(diagonal * phi - nu * (ops.laplacian * phi) + ops.divergence.x * wx.cwiseProduct(phi) +
-                           ops.divergence.y * wy.cwiseProduct(phi));
+    return Eigen::VectorXd(diagonal * phi - nu * (ops.laplacian * phi) + ops.divergence().x * wx.cwiseProduct(phi) +
+                           ops.divergence().y * wy.cwiseProduct(phi));
   };
   const Eigen::VectorXd ku = K(u), kv = K(v);
   Eigen::VectorXd u_rules = u, v_rules = v;

@@ -317,7 +317,7 @@ void BoundaryConditions::add_wall_pressure(Eigen::VectorXd& p, const Eigen::Vect
 void BoundaryConditions::apply_velocity(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<false>(u, v); }
 void BoundaryConditions::apply_homogeneous(Eigen::VectorXd& u, Eigen::VectorXd& v) const { apply<true>(u, v); }
 
-PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+PressureSystem fold_pressure_system(const SparseView& laplacian, const BoundaryConditions& boundary,
                                     const ParticleSet& particles, bool with_A_s) {
   const SparseMatrix rows = boundary.unknown_rows() * laplacian;
   PressureSystem system;

@@ -67,7 +67,7 @@ struct PressureSystem {
   Eigen::VectorXd mean_weights;
 };
 // L may hold some rows alone (one MPI rank's): A and A_s then hold those rows.
-PressureSystem fold_pressure_system(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+PressureSystem fold_pressure_system(const SparseView& laplacian, const BoundaryConditions& boundary,
                                     const ParticleSet& particles, bool with_A_s = true);
 
 class BoundaryConditions {

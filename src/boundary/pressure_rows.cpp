@@ -17,7 +17,7 @@ struct RowBuilder {
 
 }  // namespace
 
-PressureRows fold_pressure_rows(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+PressureRows fold_pressure_rows(const SparseView& laplacian, const BoundaryConditions& boundary,
                                 const ParticleSet& particles, bool with_A_s) {
   const auto& unknowns = boundary.unknown_particles();
   const auto& unknown_of = boundary.unknown_of_particle();
@@ -37,7 +37,7 @@ PressureRows fold_pressure_rows(const SparseMatrix& laplacian, const BoundaryCon
     const auto a = static_cast<Eigen::Index>(unknowns[k]);
     columns.clear();
     bool sorted = true;  // L's columns come sorted, and the unknowns are numbered in particle order
-    for (SparseMatrix::InnerIterator it(laplacian, a); it; ++it) {
+    for (SparseView::InnerIterator it(laplacian, a); it; ++it) {
       const int own = unknown_of[static_cast<std::size_t>(it.col())];
       if (own >= 0) {
         if (with_A_s) {

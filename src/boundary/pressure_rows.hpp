@@ -25,7 +25,7 @@ struct PressureRows {
   SparseMatrix A, A_s;           // A_s: empty unless asked for
   Eigen::VectorXd mean_weights;  // empty when an outlet fixes the pressure level
 };
-PressureRows fold_pressure_rows(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+PressureRows fold_pressure_rows(const SparseView& laplacian, const BoundaryConditions& boundary,
                                 const ParticleSet& particles, bool with_A_s);
 
 }  // namespace eisph

@@ -30,7 +30,7 @@ struct ForceSum {
 };
 
 // in_set[a]: particle a belongs to F; volume[a]: V_a. diagonal_sign: s above.
-ForceSum force_sum(const SparseMatrix& op, const Eigen::VectorXd& f, const std::vector<char>& in_set,
+ForceSum force_sum(const SparseView& op, const Eigen::VectorXd& f, const std::vector<char>& in_set,
                    const std::vector<double>& volume, double diagonal_sign);
 
 }  // namespace eisph

@@ -12,6 +12,16 @@ void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kerne
   assign_kernel_sum_volumes(particles, find_neighbour_pairs(particles, kernel.h_over_dx), kernel.h_over_dx);
 }
 
+namespace {
+
+// The values of a matrix of L's pattern (every pair operator built on one OperatorPattern).
+std::vector<double> values_in_pattern(const SparseMatrix& m, const SparseMatrix& laplacian) {
+  if (!same_pattern(m, laplacian)) throw std::logic_error("build_sph_operators: an operator not in L's pattern");
+  return {m.valuePtr(), m.valuePtr() + m.nonZeros()};
+}
+
+}  // namespace
+
 SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& kernel,
                                  PressureGradient gradient_form, VolumeRule volumes, const RowSplit& rows) {
   if (rows.rows() != 0 && rows.rows() != static_cast<Eigen::Index>(particles.size()))
@@ -31,10 +41,15 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
   if (kernel.gradient_correction == GradientCorrection::linear)
     ops.uncorrected_rows =
         static_cast<std::size_t>(rows.sum(static_cast<double>(correct_kernel_gradients(particles, ops.pairs))));
-  ops.divergence = build_divergence(particles, ops.pairs, pattern);
+  const VectorOperator divergence = build_divergence(particles, ops.pairs, pattern);
+  ops.divergence_x = values_in_pattern(divergence.x, ops.laplacian);
+  ops.divergence_y = values_in_pattern(divergence.y, ops.laplacian);
   // The difference gradient's matrices are the divergence's (sph_operators.hpp).
-  if (gradient_form == PressureGradient::symmetric)
-    ops.symmetric_gradient = build_symmetric_gradient(particles, ops.pairs, pattern);
+  if (gradient_form == PressureGradient::symmetric) {
+    const VectorOperator gradient = build_symmetric_gradient(particles, ops.pairs, pattern);
+    ops.symmetric_gradient_x = values_in_pattern(gradient.x, ops.laplacian);
+    ops.symmetric_gradient_y = values_in_pattern(gradient.y, ops.laplacian);
+  }
   return ops;
 }
 
@@ -54,15 +69,17 @@ SparseMatrix allocated_matrix(const std::vector<int>& entries) {
   return m;
 }
 
-// Rows [first, end) of `block` (the same rows, the others empty) into `whole`.
-void copy_rows(const SparseMatrix& block, std::size_t first, std::size_t end, SparseMatrix& whole) {
+// Rows [first, end) of `block` (the same rows, the others empty) into
+// `whole`: the columns into its pattern, the values into `values` (its own,
+// or another operator's of the same pattern).
+void copy_rows(const SparseMatrix& block, std::size_t first, std::size_t end, SparseMatrix& whole, double* values) {
   const int* from = block.outerIndexPtr();
   const int* to = whole.outerIndexPtr();
   const auto begin = static_cast<std::size_t>(from[first]), stop = static_cast<std::size_t>(from[end]);
   if (stop - begin != static_cast<std::size_t>(to[end] - to[first]))
     throw std::logic_error("build_sph_operators_in_blocks: a block's rows do not have the counted entries");
   std::copy(block.innerIndexPtr() + begin, block.innerIndexPtr() + stop, whole.innerIndexPtr() + to[first]);
-  std::copy(block.valuePtr() + begin, block.valuePtr() + stop, whole.valuePtr() + to[first]);
+  std::copy(block.valuePtr() + begin, block.valuePtr() + stop, values + to[first]);
 }
 
 }  // namespace
@@ -90,29 +107,31 @@ SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const Operato
     entries[a] = a >= first && a < end && carries_equations(particles.kind[a]) ? entries[a] + 1 : 0;
   SphOperators ops;
   ops.laplacian = allocated_matrix(entries);
-  ops.divergence.x = allocated_matrix(entries);
-  ops.divergence.y = allocated_matrix(entries);
+  std::vector<int>().swap(entries);
+  const auto values = static_cast<std::size_t>(ops.laplacian.nonZeros());
+  ops.divergence_x.resize(values);
+  ops.divergence_y.resize(values);
   const bool symmetric = gradient_form == PressureGradient::symmetric;
   if (symmetric) {
-    ops.symmetric_gradient.x = allocated_matrix(entries);
-    ops.symmetric_gradient.y = allocated_matrix(entries);
+    ops.symmetric_gradient_x.resize(values);
+    ops.symmetric_gradient_y.resize(values);
   }
-  std::vector<int>().swap(entries);
+  SparseMatrix& L = ops.laplacian;
   std::size_t pairs = 0, uncorrected = 0;
   for_each_block([&](NeighbourPairs block) {
     const std::size_t b0 = block.first_row, b1 = block.end_row;
     pairs += block.size();
     const OperatorPattern pattern(particles, block);
-    copy_rows(build_laplacian(particles, block, pattern, kernel.eta_over_h, kernel.laplacian_correction), b0, b1,
-              ops.laplacian);
+    copy_rows(build_laplacian(particles, block, pattern, kernel.eta_over_h, kernel.laplacian_correction), b0, b1, L,
+              L.valuePtr());
     if (kernel.gradient_correction == GradientCorrection::linear) uncorrected += correct_kernel_gradients(particles, block);
     const VectorOperator divergence = build_divergence(particles, block, pattern);
-    copy_rows(divergence.x, b0, b1, ops.divergence.x);
-    copy_rows(divergence.y, b0, b1, ops.divergence.y);
+    copy_rows(divergence.x, b0, b1, L, ops.divergence_x.data());
+    copy_rows(divergence.y, b0, b1, L, ops.divergence_y.data());
     if (symmetric) {
       const VectorOperator gradient = build_symmetric_gradient(particles, block, pattern);
-      copy_rows(gradient.x, b0, b1, ops.symmetric_gradient.x);
-      copy_rows(gradient.y, b0, b1, ops.symmetric_gradient.y);
+      copy_rows(gradient.x, b0, b1, L, ops.symmetric_gradient_x.data());
+      copy_rows(gradient.y, b0, b1, L, ops.symmetric_gradient_y.data());
     }
   });
   ops.pair_count = static_cast<std::size_t>(rows.sum(static_cast<double>(pairs)));

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "linalg/row_split.hpp"
 #include "neighbours/neighbour_pairs.hpp"
@@ -32,19 +33,40 @@
 
 namespace eisph {
 
+// L, D and G share one pattern (operator_pattern.hpp), held once, by L: D
+// and the symmetric G keep only their values in it, read through views
+// (divergence(), gradient()) that stay valid as long as the SphOperators
+// does (a move keeps them: the arrays do not move).
 struct SphOperators {
   NeighbourPairs pairs;           // with the corrected gradients when asked (empty after release_pairs)
   std::size_t pair_count = 0;     // the pairs' number (of every rank), kept by release_pairs
-  VectorOperator divergence;      // D
-  VectorOperator symmetric_gradient;  // the paper's eq. 16 when asked for; empty otherwise
-  SparseMatrix laplacian;         // L
+  SparseMatrix laplacian;         // L, and the pattern
+  std::vector<double> divergence_x, divergence_y;  // D's values, entry for entry of L's
+  std::vector<double> symmetric_gradient_x, symmetric_gradient_y;  // the paper's eq. 16 when asked for; empty otherwise
   std::size_t uncorrected_rows = 0;  // gradient correction: rows left as they were (near-singular moments), every rank's
 
-  // G: the difference form is D's own matrices, not a copy of them.
-  const VectorOperator& gradient() const { return symmetric_gradient.x.size() > 0 ? symmetric_gradient : divergence; }
+  SphOperators() = default;
+  SphOperators(SphOperators&&) noexcept = default;
+  SphOperators& operator=(SphOperators&&) noexcept = default;
+  SphOperators(const SphOperators&) = delete;  // the views would read the original's values
+  SphOperators& operator=(const SphOperators&) = delete;
+
+  // D
+  VectorOperatorView divergence() const { return {in_pattern(divergence_x), in_pattern(divergence_y)}; }
+  // G: the difference form is D's own values, not a copy of them.
+  VectorOperatorView gradient() const {
+    return symmetric_gradient_x.empty() ? divergence()
+                                        : VectorOperatorView{in_pattern(symmetric_gradient_x), in_pattern(symmetric_gradient_y)};
+  }
   // Frees the pairs (60 bytes each, 25 a particle on a lattice): a solver
   // whose particles never move needs only the matrices once they are built.
   void release_pairs() { pairs = NeighbourPairs{}; }
+
+ private:
+  Eigen::Map<const SparseMatrix> in_pattern(const std::vector<double>& values) const {
+    return {laplacian.rows(), laplacian.cols(), laplacian.nonZeros(), laplacian.outerIndexPtr(),
+            laplacian.innerIndexPtr(), values.data()};
+  }
 };
 
 // How step 2 treats the volumes: eq. 23 on non-uniform distributions (a

@@ -10,7 +10,7 @@
 
 namespace eisph {
 
-bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
+bool same_pattern(const SparseView& a, const SparseView& b) {
   if (a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros() || !a.isCompressed() ||
       !b.isCompressed())
     return false;

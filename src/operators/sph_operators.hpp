@@ -5,6 +5,7 @@
 // the overloads taking an OperatorPattern reuse it, the others compute it.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -16,11 +17,16 @@
 namespace eisph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+// A compressed row-major matrix read in place: a SparseMatrix, or a Map of
+// arrays held elsewhere (SphOperators: D and G keep their values in L's
+// pattern, operators/operator_set.hpp). Products, rows and the raw arrays
+// as SparseMatrix has them, with no copy.
+using SparseView = Eigen::Ref<const SparseMatrix>;
 
 // True if a and b are compressed with the same rows, columns and entries'
 // positions (the pair operators built on one OperatorPattern are), so that
 // their value arrays can be walked together.
-bool same_pattern(const SparseMatrix& a, const SparseMatrix& b);
+bool same_pattern(const SparseView& a, const SparseView& b);
 
 // The compressed row-major matrix of the given arrays (outer: rows + 1
 // offsets; inner: each row's columns, increasing; one value per entry).
@@ -31,6 +37,12 @@ class OperatorPattern;  // operators/operator_pattern.hpp: the sparsity every pa
 
 struct VectorOperator {
   SparseMatrix x, y;  // the x and y parts
+};
+// The same, read in place.
+struct VectorOperatorView {
+  SparseView x, y;
+  VectorOperatorView(SparseView x_part, SparseView y_part) : x(std::move(x_part)), y(std::move(y_part)) {}
+  VectorOperatorView(const VectorOperator& op) : x(op.x), y(op.y) {}  // NOLINT: a view of it
 };
 
 // Divergence, eq. 17:  (div u)_a = -1/rho_a sum_b m_b u_ab . grad_a W_ab

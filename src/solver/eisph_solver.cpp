@@ -14,7 +14,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-PoissonSolver make_poisson_solver(const SparseMatrix& laplacian, const BoundaryConditions& boundary,
+PoissonSolver make_poisson_solver(const SparseView& laplacian, const BoundaryConditions& boundary,
                                   const ParticleSet& particles, const MethodOptions& settings,
                                   const RowSplit& particle_split) {
   PressureSystem system = fold_pressure_system(laplacian, boundary, particles, settings.pressure_solver == PressureSolver::cg);
@@ -92,7 +92,7 @@ EisphSolver::EisphSolver(const FlowOptions& options, ParticleSet particles)
       body_force_(options.fluid.body_force) {
   body_force_.evaluate(particles_, 0.0, force_x_, force_y_);
   if (!(u_ref_ > 0) || !(l_ref_ > 0)) throw std::invalid_argument("EisphSolver: reference velocity and length must be > 0");
-  for (const SparseMatrix* op : {&divergence_.x, &divergence_.y, &gradient_.x, &gradient_.y})
+  for (const SparseView* op : {&divergence_.x, &divergence_.y, &gradient_.x, &gradient_.y})
     if (!same_pattern(laplacian_, *op))  // steady_equation_residual's single pass
       throw std::logic_error("EisphSolver: L, D and G must share one compressed pattern");
   dt_eq22_ = eisph_time_step(options.time.courant, kernel_.h(), u_ref_, nu_);
@@ -227,7 +227,7 @@ void EisphSolver::explicit_predictor() {
   const Eigen::VectorXd& u = state_.u;
   const Eigen::VectorXd& v = state_.v;
   const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
-  const auto rows = [&](const SparseMatrix& A) { return A.middleRows(first, count); };
+  const auto rows = [&](const SparseView& A) { return A.middleRows(first, count); };
   const Eigen::VectorXd uu = u.cwiseProduct(u), uv = u.cwiseProduct(v), vv = v.cwiseProduct(v);
   u_star_.resize(u.size());
   v_star_.resize(v.size());
@@ -293,14 +293,14 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
 
 // y = A x, and y = A x + B z: this rank's rows of the particles, then gathered
 // whole on every rank (on one rank, the product itself).
-void EisphSolver::multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+void EisphSolver::multiply(const SparseView& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
   y.resize(A.rows());
   y.segment(first, count).noalias() = A.middleRows(first, count) * x;
   particle_split_.gather(y);
 }
 
-void EisphSolver::multiply(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B,
+void EisphSolver::multiply(const SparseView& A, const Eigen::VectorXd& x, const SparseView& B,
                            const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
   const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
   y.resize(A.rows());

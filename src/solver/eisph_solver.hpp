@@ -108,8 +108,8 @@ class EisphSolver final : public FlowSolver {
   void explicit_predictor();
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
-  void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  void multiply(const SparseMatrix& A, const Eigen::VectorXd& x, const SparseMatrix& B, const Eigen::VectorXd& z,
+  void multiply(const SparseView& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  void multiply(const SparseView& A, const Eigen::VectorXd& x, const SparseView& B, const Eigen::VectorXd& z,
                 Eigen::VectorXd& y) const;
   void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
   void set_body_spin(double time);
@@ -127,9 +127,9 @@ class EisphSolver final : public FlowSolver {
   // follow it.
   RowSplit particle_split_;
   SphOperators operators_;                // built once, this rank's rows (operators/operator_set.hpp), the pairs then freed
-  const VectorOperator& divergence_ = operators_.divergence;  // D (eq. 17)
-  const VectorOperator& gradient_ = operators_.gradient();      // G (difference form, or the paper's eq. 16)
-  const SparseMatrix& laplacian_ = operators_.laplacian;      // L (eqs. 19, 20)
+  const VectorOperatorView divergence_ = operators_.divergence();  // D (eq. 17)
+  const VectorOperatorView gradient_ = operators_.gradient();      // G (difference form, or the paper's eq. 16)
+  const SparseView laplacian_{operators_.laplacian};               // L (eqs. 19, 20)
   BoundaryConditions boundary_;
   PoissonSolver poisson_;                              // A = S L P, fixed
   std::unique_ptr<ImplicitMomentum> momentum_;         // solver.momentum = "implicit"

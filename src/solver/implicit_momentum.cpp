@@ -35,7 +35,7 @@ PetscSolverSettings petsc_settings(const MomentumSolverOptions& options) {
 
 }  // namespace
 
-ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
+ImplicitMomentum::ImplicitMomentum(const SparseView& laplacian, const VectorOperatorView& divergence,
                                    const BoundaryConditions& boundary, MomentumSolverOptions options,
                                    const RowSplit& unknowns)
     : laplacian_(laplacian),
@@ -55,7 +55,7 @@ ImplicitMomentum::ImplicitMomentum(const SparseMatrix& laplacian, const VectorOp
   if (options.kind != MomentumSolver::petsc && unknowns.distributed())
     throw std::invalid_argument("implicit momentum: Eigen's BiCGSTAB runs on one rank; use the petsc solver on several");
   const SparseMatrix& E = boundary.velocity_prolongation();
-  const SparseMatrix& K = laplacian;  // K's pattern: L's
+  const SparseView& K = laplacian;  // K's pattern: L's
   const Eigen::Index n = K.rows();
   K_diagonal_.assign(static_cast<std::size_t>(n), -1);
   for (Eigen::Index a = 0; a < n; ++a)

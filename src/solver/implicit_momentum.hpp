@@ -69,7 +69,7 @@ class ImplicitMomentum {
  public:
   // unknowns: with kind = petsc, the momentum particles each rank owns
   // (default PETSc's split); Eigen's solver owns every row.
-  ImplicitMomentum(const SparseMatrix& laplacian, const VectorOperator& divergence,
+  ImplicitMomentum(const SparseView& laplacian, const VectorOperatorView& divergence,
                    const BoundaryConditions& boundary, MomentumSolverOptions options, const RowSplit& unknowns = {});
   ~ImplicitMomentum();
   ImplicitMomentum(const ImplicitMomentum&) = delete;
@@ -91,8 +91,8 @@ class ImplicitMomentum {
   double solve_component(const Eigen::VectorXd& b, const Eigen::VectorXd& offset, const std::vector<double>& band_offset,
                          Eigen::VectorXd& phi, int& iterations);
 
-  const SparseMatrix& laplacian_;
-  const VectorOperator& divergence_;
+  const SparseView laplacian_;
+  const VectorOperatorView divergence_;
   const BoundaryConditions& boundary_;
   MomentumSolverOptions options_;
   std::vector<int> momentum_;            // particle index of each unknown

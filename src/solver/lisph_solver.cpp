@@ -129,14 +129,14 @@ StepResult LisphSolver::take_step(double max_dt) {
 
   // 3. Pressure Poisson equation: A p^{n+1} = rho/dt S D u* - S L p_fixed.
   start = Clock::now();
-  Eigen::VectorXd rhs = (rho_ / dt_) * (boundary.unknown_rows() * (op.divergence.x * u_star + op.divergence.y * v_star));
+  Eigen::VectorXd rhs = (rho_ / dt_) * (boundary.unknown_rows() * (op.divergence().x * u_star + op.divergence().y * v_star));
   const auto& unknowns = boundary.unknown_particles();
   if (stabilised) {
     // q = p^{n+1} - p^n; fluid rows omega [rho/dt D u* - tau/dt (L - D~G) p^n],
     // wall rows -omega L p^n (see the header).
     const Eigen::VectorXd lp = boundary.unknown_rows() * (op.laplacian * p_n);
     boundary.apply_homogeneous(gpx, gpy);  // B G p^n: D~ G p^n
-    const Eigen::VectorXd dgp = boundary.unknown_rows() * (op.divergence.x * gpx + op.divergence.y * gpy);
+    const Eigen::VectorXd dgp = boundary.unknown_rows() * (op.divergence().x * gpx + op.divergence().y * gpy);
     const double tau = std::max(tau_, dt_);  // tau = dt: the nonincremental scheme's pressure (see the header)
     rhs -= (tau / dt_) * (lp - dgp);
     for (std::size_t k = 0; k < unknowns.size(); ++k)
@@ -165,7 +165,7 @@ StepResult LisphSolver::take_step(double max_dt) {
   Eigen::VectorXd u_new = u_star - (dt_ / rho_) * (op.gradient().x * correction);
   Eigen::VectorXd v_new = v_star - (dt_ / rho_) * (op.gradient().y * correction);
   boundary.apply_velocity(u_new, v_new);
-  const Eigen::VectorXd divergence = (op.divergence.x * u_new + op.divergence.y * v_new).cwiseProduct(fluid);
+  const Eigen::VectorXd divergence = (op.divergence().x * u_new + op.divergence().y * v_new).cwiseProduct(fluid);
   max_divergence_ = divergence.cwiseAbs().maxCoeff() * l_ref_ / u_ref_;
   rms_divergence_ = std::sqrt(divergence.squaredNorm() / std::max(1.0, fluid.sum())) * l_ref_ / u_ref_;
   measure_step(u, v, u_new, v_new, fluid, dt_, l_ref_, u_ref_, result);
