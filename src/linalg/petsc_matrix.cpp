@@ -1,6 +1,7 @@
 #include "linalg/petsc_matrix.hpp"
 
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -180,29 +181,48 @@ std::pair<Mat, Mat> PetscMatrix::blocks() const {
 // without a search and without an index map (MatSetValuesCOO would keep two
 // PetscCount arrays of the entries' length). The assembly that follows
 // marks the Mat changed, so that a solver rebuilds its preconditioner.
+PetscMatrix::Refill::Refill(PetscMatrix& matrix) : matrix_(matrix), first_(matrix.first_row_), end_(matrix.end_row_) {
+  if (!matrix.refillable_) throw std::logic_error("PetscMatrix::Refill: a matrix made from compressed rows is not refilled");
+  std::tie(diagonal_, off_diagonal_) = matrix.blocks();
+  petsc_check(MatSeqAIJGetArray(diagonal_, &d_), "MatSeqAIJGetArray");
+  if (off_diagonal_ != nullptr) {
+    try {
+      petsc_check(MatSeqAIJGetArray(off_diagonal_, &o_), "MatSeqAIJGetArray");
+    } catch (...) {
+      MatSeqAIJRestoreArray(diagonal_, &d_);
+      throw;
+    }
+  }
+  d_start_ = d_;
+  o_start_ = o_;
+}
+
+PetscMatrix::Refill::~Refill() { give_back(); }
+
+void PetscMatrix::Refill::give_back() {
+  if (d_start_ != nullptr) MatSeqAIJRestoreArray(diagonal_, &d_start_);
+  if (o_start_ != nullptr) MatSeqAIJRestoreArray(off_diagonal_, &o_start_);
+  d_start_ = o_start_ = nullptr;
+}
+
+void PetscMatrix::Refill::finish() {
+  const bool complete = d_ - d_start_ == matrix_.diagonal_entries_ && o_ - o_start_ == matrix_.off_diagonal_entries_;
+  give_back();
+  if (!complete) throw std::logic_error("PetscMatrix::Refill: the values put are not the rank's entries of the pattern");
+  // No value is stashed for another rank, so this only marks the Mat changed.
+  petsc_check(MatAssemblyBegin(matrix_.mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  petsc_check(MatAssemblyEnd(matrix_.mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
 void PetscMatrix::set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A) {
-  if (!refillable_) throw std::logic_error("PetscMatrix::set_values: a matrix made from compressed rows is not refilled");
   if (A.rows() != rows_ || A.cols() != rows_) throw std::invalid_argument("PetscMatrix::set_values: size mismatch");
   if (!A.isCompressed()) throw std::invalid_argument("PetscMatrix::set_values: the matrix must be compressed");
   const int* outer = A.outerIndexPtr();
   if (outer[end_row_] - outer[first_row_] != diagonal_entries_ + off_diagonal_entries_)
     throw std::invalid_argument("PetscMatrix::set_values: the rank's rows do not have the matrix's pattern");
-  const auto [diagonal, off_diagonal] = blocks();
-  PetscScalar* d = nullptr;
-  PetscScalar* o = nullptr;
-  petsc_check(MatSeqAIJGetArray(diagonal, &d), "MatSeqAIJGetArray");
-  if (off_diagonal != nullptr) petsc_check(MatSeqAIJGetArray(off_diagonal, &o), "MatSeqAIJGetArray");
-  const int* column = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  for (int k = outer[first_row_]; k < outer[end_row_]; ++k) {
-    if (column[k] >= first_row_ && column[k] < end_row_) *d++ = value[k];
-    else *o++ = value[k];
-  }
-  petsc_check(MatSeqAIJRestoreArray(diagonal, &d), "MatSeqAIJRestoreArray");
-  if (off_diagonal != nullptr) petsc_check(MatSeqAIJRestoreArray(off_diagonal, &o), "MatSeqAIJRestoreArray");
-  // No value is stashed for another rank, so this only marks the Mat changed.
-  petsc_check(MatAssemblyBegin(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  Refill refill(*this);
+  for (int k = outer[first_row_]; k < outer[end_row_]; ++k) refill.put(A.innerIndexPtr()[k], A.valuePtr()[k]);
+  refill.finish();
 }
 
 PetscMatrix::~PetscMatrix() {

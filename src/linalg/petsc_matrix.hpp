@@ -53,9 +53,29 @@ class PetscMatrix {
   PetscMatrix& operator=(const PetscMatrix&) = delete;
 
   // New values in the same pattern (the implicit momentum's matrix, each
-  // step): each rank's rows again; a solver of this matrix rebuilds its
-  // preconditioner at its next solve (the Mat's state changed). For a
-  // matrix of the first constructor only.
+  // step), written straight into PETSc's storage of the rank's rows, so that
+  // the caller keeps no copy of them: put() each value of the rank's rows in
+  // row order, with its column (every entry of the pattern the matrix was
+  // made with, in that order), then finish(). A solver of this matrix
+  // rebuilds its preconditioner at its next solve (the Mat's state changed).
+  // For a matrix of the first constructor only.
+  class Refill {
+   public:
+    explicit Refill(PetscMatrix& matrix);
+    ~Refill();  // without finish(): the arrays given back, the values as far as written
+    Refill(const Refill&) = delete;
+    Refill& operator=(const Refill&) = delete;
+    void put(PetscInt column, double value) { *(column >= first_ && column < end_ ? d_++ : o_++) = value; }
+    void finish();  // every entry put (std::logic_error if not), then the assembly
+
+   private:
+    void give_back();
+    PetscMatrix& matrix_;
+    Mat diagonal_ = nullptr, off_diagonal_ = nullptr;
+    PetscScalar *d_ = nullptr, *o_ = nullptr, *d_start_ = nullptr, *o_start_ = nullptr;
+    PetscInt first_ = 0, end_ = 0;
+  };
+  // The same from a matrix of the values (the pattern's entries, the rank's rows read).
   void set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A);
 
   Mat get() const { return mat_; }

@@ -6,18 +6,22 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include "linalg/petsc_error.hpp"
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
 #include "linalg/petsc_session.hpp"
 
 namespace eisph {
 
-// kind = bicgstab: Eigen's solver; kind = petsc: A copied into a PETSc matrix
-// of the same pattern and solved by KSP (made at the first assemble).
+// kind = bicgstab: Eigen's solver of A_; kind = petsc: A held by PETSc alone
+// (made with A's pattern, its values written in place by each assemble),
+// solved by KSP (made at the first assemble, from the first values), and
+// multiplied through in_, out_ for the initial residual.
 struct ImplicitMomentum::Krylov {
   Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> solver;
   std::unique_ptr<PetscMatrix> petsc_matrix;
   std::unique_ptr<PetscKrylov> petsc;
+  std::unique_ptr<PetscVector> in, out;
 };
 
 namespace {
@@ -119,8 +123,17 @@ ImplicitMomentum::ImplicitMomentum(const SparseView& laplacian, const VectorOper
     }
     a_outer[static_cast<std::size_t>(i) + 1] = static_cast<int>(a_inner.size());
   }
-  A_ = compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0));  // values: assemble()
   T_ = compressed_matrix(static_cast<Eigen::Index>(t_outer.size()) - 1, K.nonZeros(), t_outer, t_inner, t_value);
+  if (options.kind == MomentumSolver::petsc) {  // A's pattern here, its values in PETSc's matrix alone
+    krylov_->petsc_matrix = std::make_unique<PetscMatrix>(
+        compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0)), split_);
+    krylov_->in = std::make_unique<PetscVector>(*krylov_->petsc_matrix);
+    krylov_->out = std::make_unique<PetscVector>(*krylov_->petsc_matrix);
+    a_outer_ = std::move(a_outer);
+    a_inner_ = std::move(a_inner);
+  } else {
+    A_ = compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0));  // values: assemble()
+  }
   band_offset_u_.assign(boundary_band_.size(), 0.0);
   band_offset_v_.assign(boundary_band_.size(), 0.0);
 
@@ -143,27 +156,39 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
     const double value = -nu * l[k] + dx[k] * wx[b] + dy[k] * wy[b];
     return k == diagonal_entry ? value + diagonal : value;
   };
-  const int* a_outer = A_.outerIndexPtr();
+  const bool in_petsc = krylov_->petsc_matrix != nullptr;
+  const int* a_outer = in_petsc ? a_outer_.data() : A_.outerIndexPtr();
+  const int* a_column = in_petsc ? a_inner_.data() : A_.innerIndexPtr();
   const int* t_outer = T_.outerIndexPtr();
   const int* t_column = T_.innerIndexPtr();
   const double* t_value = T_.valuePtr();
-  double* a_value = A_.valuePtr();
   const int* outer = laplacian_.outerIndexPtr();
-  std::size_t band = static_cast<std::size_t>(
-      std::lower_bound(boundary_band_.begin(), boundary_band_.end(), split_.first()) - boundary_band_.begin());
-  for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
-    const int a = momentum_[static_cast<std::size_t>(i)];
-    const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(a)]);
-    if (band < boundary_band_.size() && boundary_band_[band] == i) {  // A's entries through T
-      int t = band_t_first_[band++];
-      for (int s = a_outer[i]; s < a_outer[i + 1]; ++s, ++t) {
-        double value = 0;
-        for (int j = t_outer[t]; j < t_outer[t + 1]; ++j) value += t_value[j] * k_value(t_column[j], d);
-        a_value[s] = value;
+  // A's values of this rank's rows in row order, to `put` (entry s, value).
+  const auto values = [&](auto&& put) {
+    std::size_t band = static_cast<std::size_t>(
+        std::lower_bound(boundary_band_.begin(), boundary_band_.end(), split_.first()) - boundary_band_.begin());
+    for (Eigen::Index i = split_.first(); i < split_.end(); ++i) {
+      const int a = momentum_[static_cast<std::size_t>(i)];
+      const auto d = static_cast<int>(K_diagonal_[static_cast<std::size_t>(a)]);
+      if (band < boundary_band_.size() && boundary_band_[band] == i) {  // A's entries through T
+        int t = band_t_first_[band++];
+        for (int s = a_outer[i]; s < a_outer[i + 1]; ++s, ++t) {
+          double value = 0;
+          for (int j = t_outer[t]; j < t_outer[t + 1]; ++j) value += t_value[j] * k_value(t_column[j], d);
+          put(s, value);
+        }
+      } else {  // K's row entry for entry
+        for (int s = a_outer[i], k = outer[a]; s < a_outer[i + 1]; ++s, ++k) put(s, k_value(k, d));
       }
-    } else {  // K's row entry for entry
-      for (int s = a_outer[i], k = outer[a]; s < a_outer[i + 1]; ++s, ++k) a_value[s] = k_value(k, d);
     }
+  };
+  if (in_petsc) {
+    PetscMatrix::Refill refill(*krylov_->petsc_matrix);  // the next solve rebuilds the preconditioner
+    values([&](int s, double value) { refill.put(a_column[s], value); });
+    refill.finish();
+  } else {
+    double* a_value = A_.valuePtr();
+    values([&](int s, double value) { a_value[s] = value; });
   }
   const Eigen::VectorXd& g_u = boundary_.velocity_offset_u();
   const Eigen::VectorXd& g_v = boundary_.velocity_offset_v();
@@ -181,13 +206,8 @@ void ImplicitMomentum::assemble(double diagonal, double nu, const Eigen::VectorX
     band_offset_u_[j] = ku;
     band_offset_v_[j] = kv;
   }
-  if (options_.kind == MomentumSolver::petsc) {
-    if (krylov_->petsc) {
-      krylov_->petsc_matrix->set_values(A_);  // the next solve rebuilds the preconditioner
-    } else {
-      krylov_->petsc_matrix = std::make_unique<PetscMatrix>(A_, split_);
-      krylov_->petsc = std::make_unique<PetscKrylov>(*krylov_->petsc_matrix, petsc_settings(options_));
-    }
+  if (in_petsc) {
+    if (!krylov_->petsc) krylov_->petsc = std::make_unique<PetscKrylov>(*krylov_->petsc_matrix, petsc_settings(options_));
     return;
   }
   krylov_->solver.compute(A_);  // the diagonal preconditioner of the new values
@@ -213,7 +233,14 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   // tolerance relative to that initial residual (the change a step makes),
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
   r0_.setZero(m);
-  r0_.segment(first, count) = rhs_.segment(first, count) - A_.middleRows(first, count) * x_;
+  if (krylov_->petsc_matrix) {  // A x0 through PETSc's matrix
+    krylov_->in->assign(x_);
+    petsc_check(MatMult(krylov_->petsc_matrix->get(), krylov_->in->get(), krylov_->out->get()), "MatMult");
+    krylov_->out->copy_rows_to(r0_);
+    r0_.segment(first, count) = rhs_.segment(first, count) - r0_.segment(first, count);
+  } else {
+    r0_.segment(first, count) = rhs_.segment(first, count) - A_.middleRows(first, count) * x_;
+  }
   const double norm = std::sqrt(split_.sum(r0_.segment(first, count).squaredNorm()));
   double relative = 0;  // |r0 - A dx| / |r0|, as the solver computed it
   if (norm > 0.0 && krylov_->petsc) {

@@ -24,8 +24,9 @@
 // cavity, but its set-up cost more than it saved even when rebuilt only
 // every 20 steps: 20 ms against 15 ms a step.) The same solve goes through
 // PETSc's KSP with MomentumSolverOptions::kind = petsc (BiCGSTAB + Jacobi by
-// default, any KSP/PC by petsc_options): A's values are copied into a PETSc
-// matrix of the same pattern at each assemble, and the solve is the same
+// default, any KSP/PC by petsc_options): A's values are then written straight
+// into a PETSc matrix of the same pattern at each assemble (no other copy of
+// them is kept; the initial residual multiplies with it), and the solve is the same
 // correction, to the same relative tolerance, on the true residual
 // (right preconditioning).
 //
@@ -100,7 +101,8 @@ class ImplicitMomentum {
   std::vector<Eigen::Index> K_diagonal_; // index into K's values (L's pattern) of each row's diagonal (-1: empty row)
   std::vector<Eigen::Index> boundary_band_;  // unknowns whose row of K sees a wall, inlet or dummy (K g there only)
   std::vector<double> band_offset_u_, band_offset_v_;  // K g_u, K g_v there, from the last assemble (this rank's rows)
-  SparseMatrix A_;                       // S_M K E, pattern fixed
+  SparseMatrix A_;                       // S_M K E, pattern fixed (kind = bicgstab; petsc: PETSc's matrix alone)
+  std::vector<int> a_outer_, a_inner_;   // kind = petsc: A's pattern (its values are in PETSc's matrix only)
   SparseMatrix T_;                       // A.values = T K.values on the band's rows (K's values indexed as L's)
   std::vector<int> band_t_first_;        // T's row of each band row's first entry of A
   struct Krylov;
