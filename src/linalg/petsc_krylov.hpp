@@ -1,7 +1,7 @@
 // A PETSc linear solver (KSP and its preconditioner) for one matrix, kept
 // for the run: the preconditioner (AMG hierarchy or LU factors) is built by
 // the constructor and reused by every solve, until the matrix's values
-// change (PetscMatrix::set_values): the next solve then rebuilds it.
+// change (PetscMatrix::Refill): the next solve then rebuilds it.
 //
 // Two users: the pressure (a fixed matrix; PoissonSolverOptions below) and
 // the implicit momentum (new values each step; PetscSolverSettings, with its

@@ -150,7 +150,7 @@ void PetscMatrix::fill(const Eigen::SparseMatrix<double, Eigen::RowMajor, PetscI
   }
   petsc_check(MatAssemblyBegin(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   petsc_check(MatAssemblyEnd(mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  // set_values writes into PETSc's storage entry by entry: it must hold
+  // A Refill writes into PETSc's storage entry by entry: it must hold
   // exactly these entries (explicit zeros are kept; nothing was dropped).
   const auto stored = [](Mat block) {
     MatInfo info;
@@ -212,17 +212,6 @@ void PetscMatrix::Refill::finish() {
   // No value is stashed for another rank, so this only marks the Mat changed.
   petsc_check(MatAssemblyBegin(matrix_.mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   petsc_check(MatAssemblyEnd(matrix_.mat_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-}
-
-void PetscMatrix::set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A) {
-  if (A.rows() != rows_ || A.cols() != rows_) throw std::invalid_argument("PetscMatrix::set_values: size mismatch");
-  if (!A.isCompressed()) throw std::invalid_argument("PetscMatrix::set_values: the matrix must be compressed");
-  const int* outer = A.outerIndexPtr();
-  if (outer[end_row_] - outer[first_row_] != diagonal_entries_ + off_diagonal_entries_)
-    throw std::invalid_argument("PetscMatrix::set_values: the rank's rows do not have the matrix's pattern");
-  Refill refill(*this);
-  for (int k = outer[first_row_]; k < outer[end_row_]; ++k) refill.put(A.innerIndexPtr()[k], A.valuePtr()[k]);
-  refill.finish();
 }
 
 PetscMatrix::~PetscMatrix() {

@@ -5,8 +5,8 @@
 // RowSplit (linalg/row_split.hpp) or by PETSc's default, and its columns the
 // same way; preallocated exactly from its row lengths
 // (split into the diagonal and off-diagonal blocks of the rank's rows, as
-// MPIAIJ wants) and filled with one MatSetValues per row; set_values refills
-// it with new values in the same pattern, written straight into PETSc's
+// MPIAIJ wants) and filled with one MatSetValues per row; a Refill writes
+// new values into it in the same pattern, written straight into PETSc's
 // storage (the .cpp says how). Each rank inserts
 // the rows it owns (MatGetOwnershipRange) and reads no other row of the Eigen
 // matrix, which may hold the rank's rows alone (the others empty) or be
@@ -43,7 +43,7 @@ class PetscMatrix {
   PetscMatrix(Eigen::SparseMatrix<double, Eigen::RowMajor> A, CompressedRows);
   // A^T with row `row` replaced by e_row, distributed as A is (MatTranspose,
   // then MatZeroRows): the system of a singular A's left null vector. Not
-  // refilled by set_values.
+  // refilled.
   struct PinnedTranspose {
     PetscInt row;
   };
@@ -75,8 +75,6 @@ class PetscMatrix {
     PetscScalar *d_ = nullptr, *o_ = nullptr, *d_start_ = nullptr, *o_start_ = nullptr;
     PetscInt first_ = 0, end_ = 0;
   };
-  // The same from a matrix of the values (the pattern's entries, the rank's rows read).
-  void set_values(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A);
 
   Mat get() const { return mat_; }
   PetscInt rows() const { return rows_; }
@@ -89,7 +87,7 @@ class PetscMatrix {
 
   Mat mat_ = nullptr;
   PetscInt rows_ = 0;
-  // set_values' bookkeeping (the first constructor): the rank's rows, their
+  // Refill's bookkeeping (the first constructor): the rank's rows, their
   // entries in the rank's columns and in the others, MPIAIJ or SeqAIJ.
   PetscInt first_row_ = 0, end_row_ = 0;
   PetscInt diagonal_entries_ = 0, off_diagonal_entries_ = 0;
