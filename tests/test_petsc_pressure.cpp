@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -23,7 +24,9 @@
 #include "case/case_reader.hpp"
 #include "geometry/cavity.hpp"
 #include "kernel/quartic_kernel.hpp"
+#include "linalg/petsc_matrix.hpp"
 #include "linalg/petsc_session.hpp"
+#include "linalg/row_split.hpp"
 #include "neighbours/neighbour_pairs.hpp"
 #include "operators/mls_interpolation.hpp"
 #include "operators/sph_operators.hpp"
@@ -102,6 +105,45 @@ const PressureSolver petsc_kinds[] = {PressureSolver::amg, PressureSolver::gamg,
 // amg, gamg ~1e-10 - 1e-9 on both systems, mumps ~1e-14. Bound: 1e-6 for the
 // Krylov solvers, 1e-10 for mumps (round-off of two LUs).
 double error_bound(PressureSolver kind) { return kind == PressureSolver::mumps ? 1e-10 : 1e-6; }
+
+// PetscMatrix::Refill (the implicit momentum's values, written in place each
+// step): a matrix made with zero values in the cavity's pressure pattern and
+// then refilled with A's values multiplies as A does, to round-off (PETSc and
+// Eigen sum a row's products in their own orders), on every rank's rows of a
+// split balanced by the rows' entries; a refill that puts one value too few
+// is refused, not left half-written.
+TEST(PetscPressure, RefillWritesTheValuesInPlace) {
+  petsc_require();
+  const SparseMatrix A = pressure_system(cavity(16)).system.A;
+  std::vector<double> weights(static_cast<std::size_t>(A.rows()));
+  for (Eigen::Index r = 0; r < A.rows(); ++r) weights[static_cast<std::size_t>(r)] = 1.0 + static_cast<double>(A.row(r).nonZeros());
+  const RowSplit split = RowSplit::balanced(weights);
+  SparseMatrix zeros = A;
+  std::fill(zeros.valuePtr(), zeros.valuePtr() + zeros.nonZeros(), 0.0);
+  PetscMatrix matrix(zeros, split);
+  {
+    PetscMatrix::Refill refill(matrix);
+    for (int k = A.outerIndexPtr()[split.first()]; k < A.outerIndexPtr()[split.end()]; ++k)
+      refill.put(A.innerIndexPtr()[k], A.valuePtr()[k]);
+    refill.finish();
+  }
+  Eigen::VectorXd x(A.rows());
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = std::sin(0.37 * static_cast<double>(i)) + 0.1;
+  PetscVector in(matrix), out(matrix);
+  in.assign(x);
+  ASSERT_EQ(MatMult(matrix.get(), in.get(), out.get()), 0);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(A.rows());
+  out.copy_rows_to(y);
+  const Eigen::VectorXd expected = A * x;
+  double largest = 0;
+  for (Eigen::Index r = split.first(); r < split.end(); ++r) largest = std::max(largest, std::abs(y[r] - expected[r]));
+  EXPECT_LE(largest, 1e-12 * expected.cwiseAbs().maxCoeff());
+  EXPECT_GT(expected.cwiseAbs().maxCoeff(), 1.0);  // not a trivial product
+  PetscMatrix::Refill short_refill(matrix);
+  for (int k = A.outerIndexPtr()[split.first()] + 1; k < A.outerIndexPtr()[split.end()]; ++k)
+    short_refill.put(A.innerIndexPtr()[k], A.valuePtr()[k]);
+  EXPECT_THROW(short_refill.finish(), std::logic_error);
+}
 
 TEST(PetscPressure, OpenChannelGivesTheDirectAnswer) {
   const System s = pressure_system(channel(24));
