@@ -269,4 +269,10 @@ void PetscVector::copy_to(Eigen::VectorXd& x) {
   petsc_check(VecRestoreArrayRead(whole_, &a), "VecRestoreArrayRead");
 }
 
+void PetscProduct::rows(const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  in_.assign(x);
+  petsc_check(MatMult(A_.get(), in_.get(), out_.get()), "MatMult");
+  out_.copy_rows_to(y);
+}
+
 }  // namespace eisph

@@ -115,4 +115,17 @@ class PetscVector {
   Vec whole_ = nullptr;          // a sequential copy of the whole vector on this rank
 };
 
+// y = A x on this rank's rows, through PETSc's MatMult (x whole on every
+// rank, as the callers hold it; y's other rows untouched), with the two
+// vectors of A's layout kept for the next product.
+class PetscProduct {
+ public:
+  explicit PetscProduct(const PetscMatrix& A) : A_(A), in_(A), out_(A) {}
+  void rows(const Eigen::VectorXd& x, Eigen::VectorXd& y);
+
+ private:
+  const PetscMatrix& A_;
+  PetscVector in_, out_;
+};
+
 }  // namespace eisph

@@ -9,7 +9,6 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 
-#include "linalg/petsc_error.hpp"
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
 #include "linalg/petsc_session.hpp"
@@ -89,9 +88,7 @@ class PetscBackend final : public PoissonSolverBackend {
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override { return krylov_.solve(-b, q); }
   // PETSc's copy is of -M, so that no second copy is kept.
   bool multiply_rows(const Eigen::VectorXd& q, Eigen::VectorXd& y) override {
-    in_.assign(q);
-    petsc_check(MatMult(matrix_.get(), in_.get(), out_.get()), "MatMult");
-    out_.copy_rows_to(y);
+    product_.rows(q, y);
     return true;
   }
   // x with M^T x = b.
@@ -104,7 +101,7 @@ class PetscBackend final : public PoissonSolverBackend {
  private:
   PetscMatrix matrix_;
   PetscKrylov krylov_;
-  PetscVector in_{matrix_}, out_{matrix_};  // multiply_rows'
+  PetscProduct product_{matrix_};  // multiply_rows'
 };
 
 using Bicgstab = Eigen::BiCGSTAB<Matrix, Eigen::IncompleteLUT<double>>;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "operators/operator_pattern.hpp"
 
@@ -13,6 +14,29 @@ void assign_initial_volumes(ParticleSet& particles, const OperatorOptions& kerne
 }
 
 namespace {
+
+// Steps 3-5 on the rows the pairs were searched for, in the order their
+// inputs need: L from the kernel's own gradients, then the gradient
+// correction (in the pairs, when asked), then D and the symmetric G.
+struct RowOperators {
+  SparseMatrix laplacian;
+  VectorOperator divergence, symmetric_gradient;  // symmetric_gradient: empty unless asked for
+  std::size_t uncorrected_rows = 0;                // this set of rows' alone
+};
+
+RowOperators build_rows(const ParticleSet& particles, NeighbourPairs& pairs, const OperatorOptions& kernel,
+                        PressureGradient gradient_form) {
+  RowOperators rows;
+  const OperatorPattern pattern(particles, pairs);
+  rows.laplacian = build_laplacian(particles, pairs, pattern, kernel.eta_over_h, kernel.laplacian_correction);
+  if (kernel.gradient_correction == GradientCorrection::linear)
+    rows.uncorrected_rows = correct_kernel_gradients(particles, pairs);
+  rows.divergence = build_divergence(particles, pairs, pattern);
+  // The difference gradient's matrices are the divergence's (sph_operators.hpp).
+  if (gradient_form == PressureGradient::symmetric)
+    rows.symmetric_gradient = build_symmetric_gradient(particles, pairs, pattern);
+  return rows;
+}
 
 // The values of a matrix of L's pattern (every pair operator built on one OperatorPattern).
 std::vector<double> values_in_pattern(const SparseMatrix& m, const SparseMatrix& laplacian) {
@@ -36,19 +60,14 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
     assign_kernel_sum_volumes(particles, ops.pairs, kernel.h_over_dx);
     if (by_rows) rows.gather(particles.volume);  // the neighbours' V_b, from the ranks that own them
   }
-  const OperatorPattern pattern(particles, ops.pairs);
-  ops.laplacian = build_laplacian(particles, ops.pairs, pattern, kernel.eta_over_h, kernel.laplacian_correction);
-  if (kernel.gradient_correction == GradientCorrection::linear)
-    ops.uncorrected_rows =
-        static_cast<std::size_t>(rows.sum(static_cast<double>(correct_kernel_gradients(particles, ops.pairs))));
-  const VectorOperator divergence = build_divergence(particles, ops.pairs, pattern);
-  ops.divergence_x = values_in_pattern(divergence.x, ops.laplacian);
-  ops.divergence_y = values_in_pattern(divergence.y, ops.laplacian);
-  // The difference gradient's matrices are the divergence's (sph_operators.hpp).
+  RowOperators built = build_rows(particles, ops.pairs, kernel, gradient_form);
+  ops.uncorrected_rows = static_cast<std::size_t>(rows.sum(static_cast<double>(built.uncorrected_rows)));
+  ops.laplacian = std::move(built.laplacian);
+  ops.divergence_x = values_in_pattern(built.divergence.x, ops.laplacian);
+  ops.divergence_y = values_in_pattern(built.divergence.y, ops.laplacian);
   if (gradient_form == PressureGradient::symmetric) {
-    const VectorOperator gradient = build_symmetric_gradient(particles, ops.pairs, pattern);
-    ops.symmetric_gradient_x = values_in_pattern(gradient.x, ops.laplacian);
-    ops.symmetric_gradient_y = values_in_pattern(gradient.y, ops.laplacian);
+    ops.symmetric_gradient_x = values_in_pattern(built.symmetric_gradient.x, ops.laplacian);
+    ops.symmetric_gradient_y = values_in_pattern(built.symmetric_gradient.y, ops.laplacian);
   }
   return ops;
 }
@@ -121,17 +140,14 @@ SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const Operato
   for_each_block([&](NeighbourPairs block) {
     const std::size_t b0 = block.first_row, b1 = block.end_row;
     pairs += block.size();
-    const OperatorPattern pattern(particles, block);
-    copy_rows(build_laplacian(particles, block, pattern, kernel.eta_over_h, kernel.laplacian_correction), b0, b1, L,
-              L.valuePtr());
-    if (kernel.gradient_correction == GradientCorrection::linear) uncorrected += correct_kernel_gradients(particles, block);
-    const VectorOperator divergence = build_divergence(particles, block, pattern);
-    copy_rows(divergence.x, b0, b1, L, ops.divergence_x.data());
-    copy_rows(divergence.y, b0, b1, L, ops.divergence_y.data());
+    const RowOperators built = build_rows(particles, block, kernel, gradient_form);
+    uncorrected += built.uncorrected_rows;
+    copy_rows(built.laplacian, b0, b1, L, L.valuePtr());
+    copy_rows(built.divergence.x, b0, b1, L, ops.divergence_x.data());
+    copy_rows(built.divergence.y, b0, b1, L, ops.divergence_y.data());
     if (symmetric) {
-      const VectorOperator gradient = build_symmetric_gradient(particles, block, pattern);
-      copy_rows(gradient.x, b0, b1, L, ops.symmetric_gradient_x.data());
-      copy_rows(gradient.y, b0, b1, L, ops.symmetric_gradient_y.data());
+      copy_rows(built.symmetric_gradient.x, b0, b1, L, ops.symmetric_gradient_x.data());
+      copy_rows(built.symmetric_gradient.y, b0, b1, L, ops.symmetric_gradient_y.data());
     }
   });
   ops.pair_count = static_cast<std::size_t>(rows.sum(static_cast<double>(pairs)));

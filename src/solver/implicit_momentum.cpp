@@ -6,7 +6,6 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
-#include "linalg/petsc_error.hpp"
 #include "linalg/petsc_krylov.hpp"
 #include "linalg/petsc_matrix.hpp"
 #include "linalg/petsc_session.hpp"
@@ -16,12 +15,12 @@ namespace eisph {
 // kind = bicgstab: Eigen's solver of A_; kind = petsc: A held by PETSc alone
 // (made with A's pattern, its values written in place by each assemble),
 // solved by KSP (made at the first assemble, from the first values), and
-// multiplied through in_, out_ for the initial residual.
+// multiplied through PETSc for the initial residual.
 struct ImplicitMomentum::Krylov {
   Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> solver;
   std::unique_ptr<PetscMatrix> petsc_matrix;
   std::unique_ptr<PetscKrylov> petsc;
-  std::unique_ptr<PetscVector> in, out;
+  std::unique_ptr<PetscProduct> product;
 };
 
 namespace {
@@ -127,8 +126,7 @@ ImplicitMomentum::ImplicitMomentum(const SparseView& laplacian, const VectorOper
   if (options.kind == MomentumSolver::petsc) {  // A's pattern here, its values in PETSc's matrix alone
     krylov_->petsc_matrix = std::make_unique<PetscMatrix>(
         compressed_matrix(m, m, a_outer, a_inner, std::vector<double>(a_inner.size(), 0.0)), split_);
-    krylov_->in = std::make_unique<PetscVector>(*krylov_->petsc_matrix);
-    krylov_->out = std::make_unique<PetscVector>(*krylov_->petsc_matrix);
+    krylov_->product = std::make_unique<PetscProduct>(*krylov_->petsc_matrix);
     a_outer_ = std::move(a_outer);
     a_inner_ = std::move(a_inner);
   } else {
@@ -234,9 +232,7 @@ double ImplicitMomentum::solve_component(const Eigen::VectorXd& b, const Eigen::
   // not to |b| (mostly u^n a0/dt, which the change is a small part of).
   r0_.setZero(m);
   if (krylov_->petsc_matrix) {  // A x0 through PETSc's matrix
-    krylov_->in->assign(x_);
-    petsc_check(MatMult(krylov_->petsc_matrix->get(), krylov_->in->get(), krylov_->out->get()), "MatMult");
-    krylov_->out->copy_rows_to(r0_);
+    krylov_->product->rows(x_, r0_);
     r0_.segment(first, count) = rhs_.segment(first, count) - r0_.segment(first, count);
   } else {
     r0_.segment(first, count) = rhs_.segment(first, count) - A_.middleRows(first, count) * x_;
