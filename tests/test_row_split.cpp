@@ -119,7 +119,10 @@ TEST(RowSplit, GatherSumAndMaxGiveEveryRankTheWholeResult) {
 // A linear fixed point x = M x + c, M diagonal with 10 distinct values up to
 // 0.99 (so Anderson, like GMRES, converges in about 10 iterations): kept by
 // blocks it gives the serial iterates, up to the order of the dot products'
-// sums (relative 1e-12 over 30 iterations).
+// sums: measured on 3 ranks, 5e-17 of |x| at the first iteration, growing to
+// 1.5e-12 at the tenth as the differences become nearly dependent (the Gram
+// matrix's condition grows as the iteration converges), back to 2e-15 once
+// converged; bound 1e-11.
 TEST(RowSplit, AndersonByBlocksGivesTheSerialIterates) {
   petsc_require();
   const Eigen::Index n = 500;
@@ -136,7 +139,7 @@ TEST(RowSplit, AndersonByBlocksGivesTheSerialIterates) {
   for (int k = 0; k < 30; ++k) {
     x = serial.next(x, m.cwiseProduct(x) + c);
     y = blocks.next(y, m.cwiseProduct(y) + c);
-    ASSERT_LE((x - y).norm(), 1e-12 * x.norm()) << "iteration " << k;
+    ASSERT_LE((x - y).norm(), 1e-11 * x.norm()) << "iteration " << k;
   }
   const Eigen::VectorXd exact = c.array() / (1.0 - m.array());
   EXPECT_LE((y - exact).norm(), 1e-8 * exact.norm());

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "app/case_flow_options.hpp"
 #include "app/case_particles.hpp"
@@ -259,6 +260,90 @@ TEST(AndersonAcceleration, SolvesALinearFixedPointInAboutAsManyStepsAsDistinctEi
   Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < steps; ++k) y = m.cwiseProduct(y) + c;
   EXPECT_GT((y - exact).norm(), 0.5 * exact.norm());
+}
+
+// A history shorter than the iterations (depth 3, 12 iterations, so the ring
+// of columns wraps four times) and beta = 1/2: each iterate equals the
+// definition's, x + beta f - (dX + beta dF) gamma with gamma the weighted
+// least-squares fit of f by the last three pairs (Householder QR of
+// W^1/2 dF), to round-off (1e-10 of |x|: the Gram matrix's normal equations
+// lose about half of the digits QR keeps, and dF's condition here is ~1e2).
+TEST(AndersonAcceleration, AWrappedHistoryGivesTheWindowedLeastSquaresIterates) {
+  const int n = 40, depth = 3;
+  const double beta = 0.5;
+  Eigen::VectorXd m(n), c(n), w(n);
+  for (int i = 0; i < n; ++i) {
+    m[i] = 0.9 * std::cos(0.37 * i);
+    c[i] = 1.0 + 0.05 * i;
+    w[i] = i % 2 ? 1.0 : 3.0;
+  }
+  const auto g = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return m.cwiseProduct(x) + c; };
+  AndersonAcceleration anderson(depth, beta, w);
+  std::vector<Eigen::VectorXd> xs{Eigen::VectorXd::Zero(n)}, fs;
+  Eigen::VectorXd x = xs[0];
+  for (int k = 0; k < 12; ++k) {
+    fs.push_back(g(xs.back()) - xs.back());
+    const int pairs = std::min(k, depth);
+    Eigen::MatrixXd dx(n, pairs), df(n, pairs);
+    for (int j = 0; j < pairs; ++j) {
+      const auto i = static_cast<std::size_t>(k - pairs + j);
+      dx.col(j) = xs[i + 1] - xs[i];
+      df.col(j) = fs[i + 1] - fs[i];
+    }
+    const Eigen::VectorXd root_w = w.cwiseSqrt();
+    Eigen::VectorXd expected = xs.back() + beta * fs.back();
+    if (pairs > 0) {
+      const Eigen::VectorXd gamma =
+          (root_w.asDiagonal() * df).colPivHouseholderQr().solve(root_w.cwiseProduct(fs.back()));
+      expected -= (dx + beta * df) * gamma;
+    }
+    x = anderson.next(x, g(x));
+    ASSERT_EQ(anderson.history(), pairs) << "iteration " << k;  // no pair dropped as ill-conditioned
+    ASSERT_LE((x - expected).norm(), 1e-10 * expected.norm()) << "iteration " << k;
+    xs.push_back(expected);
+  }
+}
+
+// A window that stops helping is cleared. x <- R x + c with R rotating 20
+// planes by angles spread over (0, pi): I - R has its eigenvalues on a circle
+// through 0, where GMRES, and so Anderson with a short window, converges
+// ever more slowly (|f| falls by 60 % over the first 5 iterates, by 2 % over
+// the last 3 of 60: the window is cleared 16 times). The history must follow the documented rule, replayed here
+// on the measured |f_k|: one pair more a step up to depth 3, the oldest
+// dropped then, and cleared down to the newest pair when a full window has
+// not cut |f| below 0.9 of the value at its oldest pair's iterate.
+TEST(AndersonAcceleration, AFullWindowThatNoLongerReducesTheResidualIsCleared) {
+  const int planes = 20, n = 2 * planes, depth = 3, iterations = 60;
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < planes; ++k) {
+    const double angle = std::numbers::pi * (k + 0.5) / planes;
+    R.block<2, 2>(2 * k, 2 * k) << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  }
+  const Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  AndersonAcceleration anderson(depth, 1.0, Eigen::VectorXd::Ones(n));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  int pairs = 0, clears = 0;
+  std::vector<double> window;  // |f| at the iterates of the pairs held, oldest first
+  for (int k = 0; k < iterations; ++k) {
+    const Eigen::VectorXd g = R * x + c;
+    const double f = (g - x).norm();
+    x = anderson.next(x, g);
+    if (k > 0) {
+      if (pairs == depth && f > 0.9 * window.front()) {
+        pairs = 0;
+        window.clear();
+        ++clears;
+      }
+      if (pairs == depth) {
+        --pairs;
+        window.erase(window.begin());
+      }
+      ++pairs;
+      window.push_back(f);
+    }
+    ASSERT_EQ(anderson.history(), pairs) << "iteration " << k << ", |f| " << f;
+  }
+  EXPECT_GE(clears, 1);  // the rule was exercised
 }
 
 // The steady mode's answer is time marching's: the Re = 100 cavity on 30 x 30

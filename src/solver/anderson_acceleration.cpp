@@ -1,10 +1,42 @@
 #include "solver/anderson_acceleration.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
 namespace eisph {
+
+namespace {
+
+// A contiguous run of history columns: [column, column + count) hold the
+// pairs of ages [age, age + count).
+struct Run {
+  Eigen::Index column, age, count;
+};
+
+// The pairs' columns, oldest first: one run, or two when the ring wraps.
+std::array<Run, 2> runs(Eigen::Index oldest, Eigen::Index pairs, Eigen::Index depth) {
+  const Eigen::Index first = std::min(pairs, depth - oldest);
+  return {Run{oldest, 0, first}, Run{0, first, pairs - first}};
+}
+
+// y -= columns [first, first + count) of H times c: four columns a pass over
+// y (Eigen's column-major matrix-vector product streams y once per column
+// panel and measured 3.8 times slower at 1.5e6 rows and 40 columns).
+void subtract_combination(Eigen::Ref<Eigen::VectorXd> y, const Eigen::MatrixXd& H, Eigen::Index first,
+                          const Eigen::Ref<const Eigen::VectorXd>& c) {
+  Eigen::Index j = 0;
+  for (; j + 4 <= c.size(); j += 4)
+    y -= H.col(first + j) * c[j] + H.col(first + j + 1) * c[j + 1] + H.col(first + j + 2) * c[j + 2] +
+         H.col(first + j + 3) * c[j + 3];
+  for (; j < c.size(); ++j) y -= H.col(first + j) * c[j];
+}
+
+}  // namespace
 
 AndersonAcceleration::AndersonAcceleration(int depth, double beta, Eigen::VectorXd weights, RowSplit split)
     : depth_(depth), beta_(beta), split_(split.rows() == weights.size() ? split : RowSplit::whole(weights.size())) {
@@ -15,17 +47,21 @@ AndersonAcceleration::AndersonAcceleration(int depth, double beta, Eigen::Vector
 }
 
 void AndersonAcceleration::restart() {
-  dx_.clear();
-  df_.clear();
-  gram_.resize(0, 0);
+  clear_history();
   have_last_ = false;
 }
 
+void AndersonAcceleration::clear_history() {  // the columns stay allocated
+  oldest_ = 0;
+  pairs_ = 0;
+  gram_.resize(0, 0);
+  residual_norms_.clear();
+}
+
 void AndersonAcceleration::drop_oldest() {
-  dx_.pop_front();
-  df_.pop_front();
-  const auto m = static_cast<Eigen::Index>(df_.size());
-  gram_ = Eigen::MatrixXd(gram_.bottomRightCorner(m, m));
+  oldest_ = static_cast<int>(column(1));
+  --pairs_;
+  gram_ = Eigen::MatrixXd(gram_.bottomRightCorner(pairs_, pairs_));
 }
 
 Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
@@ -34,20 +70,32 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
   const Eigen::Index first = split_.first(), count = split_.size();
   const auto x_block = x.segment(first, count);
   Eigen::VectorXd f = g.segment(first, count) - x_block;
-  // One pass over the history: the Gram matrix's new column dF^T W df_new
-  // and the right-hand side dF^T W f, reduced over the ranks together.
   Eigen::VectorXd rhs;
   if (have_last_) {
-    dx_.push_back(x_block - x_last_);
-    df_.push_back(f - f_last_);
-    if (static_cast<int>(df_.size()) > depth_) drop_oldest();
-    const auto m = static_cast<Eigen::Index>(df_.size());
+    if (df_.cols() == 0) {
+      df_.resize(count, depth_);
+      de_.resize(count, depth_);
+    }
+    // A full window that has not reduced |f|_W by 10 %: start it again.
+    const double f_norm = std::sqrt(split_.sum(f.dot(weights_.cwiseProduct(f))));
+    if (pairs_ == depth_ && !(f_norm <= stagnation_ratio * residual_norms_.front())) clear_history();
+    if (pairs_ == depth_) drop_oldest();
+    residual_norms_.push_back(f_norm);
+    if (static_cast<int>(residual_norms_.size()) > depth_) residual_norms_.pop_front();
+    const Eigen::Index newest = column(pairs_);
+    df_.col(newest) = f - f_last_;
+    de_.col(newest) = (x_block - x_last_) + beta_ * df_.col(newest);
+    ++pairs_;
+    // The Gram matrix's new column dF^T W df_new and the right-hand side
+    // dF^T W f, reduced over the ranks together.
+    const Eigen::Index m = pairs_;
+    const Eigen::VectorXd w_new = weights_.cwiseProduct(df_.col(newest)), w_f = weights_.cwiseProduct(f);
     Eigen::VectorXd dots(2 * m);
-    const Eigen::VectorXd w_new = weights_.cwiseProduct(df_.back()), w_f = weights_.cwiseProduct(f);
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const Eigen::VectorXd& df = df_[static_cast<std::size_t>(i)];
-      dots[i] = df.dot(w_new);
-      dots[m + i] = df.dot(w_f);
+    for (const Run& run : runs(oldest_, m, depth_)) {
+      if (run.count == 0) continue;
+      const auto history = df_.middleCols(run.column, run.count);
+      dots.segment(run.age, run.count).noalias() = history.transpose() * w_new;
+      dots.segment(m + run.age, run.count).noalias() = history.transpose() * w_f;
     }
     split_.sum(dots);
     Eigen::MatrixXd gram(m, m);
@@ -63,8 +111,8 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
   Eigen::VectorXd next(x.size());
   auto next_block = next.segment(first, count);
   next_block = x_block + beta_ * f;
-  while (!df_.empty()) {
-    const auto m = static_cast<Eigen::Index>(df_.size());
+  while (pairs_ > 0) {
+    const Eigen::Index m = pairs_;
     const double scale = gram_.diagonal().maxCoeff();
     Eigen::MatrixXd regularised = gram_;
     regularised.diagonal().array() += 1e-12 * scale;
@@ -77,8 +125,8 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
       continue;
     }
     const Eigen::VectorXd gamma = ldlt.solve(rhs);
-    for (Eigen::Index i = 0; i < m; ++i)
-      next_block -= gamma[i] * (dx_[static_cast<std::size_t>(i)] + beta_ * df_[static_cast<std::size_t>(i)]);
+    for (const Run& run : runs(oldest_, m, depth_))  // x_{k+1} -= dE gamma
+      subtract_combination(next_block, de_, run.column, gamma.segment(run.age, run.count));
     break;
   }
   split_.gather(next);

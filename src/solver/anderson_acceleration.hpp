@@ -11,12 +11,24 @@
 // is too ill-conditioned. W: a weight per unknown (the scaling of velocities
 // and pressures), given once.
 //
+// A full history that no longer reduces the residual is cleared (restarted
+// Anderson, as restarted GMRES): when |f_k|_W > 0.9 |f_{k-m}|_W, the pairs
+// span directions that stopped helping, and the window starts again from
+// the newest pair. (Measured on the shipped steady cases, a sliding window
+// alone stalled the uniform duct for ~1,400 steps at a residual of 8e-3.)
+//
+// The history is two blocks of m columns, dF and dE = dX + beta dF (all the
+// update needs of dX), used as a ring: a new pair takes the column of the
+// oldest once the history is full, so no step allocates, and the columns in
+// use are at most two contiguous runs. A step reads dF twice, for the new
+// dot products (dF^T W df_new and dF^T W f), and dE once, for the update
+// (dE gamma).
+//
 // On several MPI ranks (the split of linalg/row_split.hpp) each rank keeps
 // the history of its block of the unknowns only: the dot products are summed
-// over the ranks (one reduction of m values for the Gram matrix's new column,
-// one for the right-hand side), each rank updates its block of the next
-// iterate, and the blocks are gathered, so every rank returns the same whole
-// vector.
+// over the ranks (one reduction of 2m values: the Gram matrix's new column
+// and the right-hand side), each rank updates its block of the next iterate,
+// and the blocks are gathered, so every rank returns the same whole vector.
 #pragma once
 
 #include <deque>
@@ -37,17 +49,23 @@ class AndersonAcceleration {
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& g);
   // Forgets the history (the map g has changed, e.g. a new pseudo-time step).
   void restart();
-  int history() const { return static_cast<int>(dx_.size()); }
+  int history() const { return pairs_; }
 
  private:
+  static constexpr double stagnation_ratio = 0.9;  // a full window must cut |f|_W by this factor, or restart
+
   void drop_oldest();
+  void clear_history();
+  Eigen::Index column(int age) const { return (oldest_ + age) % depth_; }  // age 0: the oldest pair
 
   int depth_;
   double beta_;
   RowSplit split_;
-  Eigen::VectorXd weights_;               // this rank's block, as every vector below
-  std::deque<Eigen::VectorXd> dx_, df_;
-  Eigen::MatrixXd gram_;  // dF^T W dF, in the order of df_
+  Eigen::VectorXd weights_;       // this rank's block, as every vector below
+  Eigen::MatrixXd df_, de_;       // the ring of columns dF and dE = dX + beta dF (allocated at the first pair)
+  int oldest_ = 0, pairs_ = 0;    // the oldest pair's column and the pairs held
+  Eigen::MatrixXd gram_;          // dF^T W dF, oldest first
+  std::deque<double> residual_norms_;  // |f|_W of the last m iterates since the history was cleared, oldest first
   Eigen::VectorXd x_last_, f_last_;
   bool have_last_ = false;
 };
