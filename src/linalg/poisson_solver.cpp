@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -79,12 +80,15 @@ class KrylovBackend final : public PoissonSolverBackend {
 };
 
 // PETSc (amg, gamg, mumps) on -M, M the system matrix: AMG wants a positive
-// diagonal, and the Laplacian's is negative.
+// diagonal, and the Laplacian's is negative. M is negated in place for
+// PETSc's copy (negation is exact, so no Eigen copy of -M is made) and freed
+// before the preconditioner is set up: the caller needs it no more, and M,
+// PETSc's copy, hypre's copy and the hierarchy are then never held together.
 class PetscBackend final : public PoissonSolverBackend {
  public:
-  PetscBackend(const Matrix& M, const RowSplit& layout, const PoissonSolverOptions& options,
+  PetscBackend(Matrix& M, const RowSplit& layout, const PoissonSolverOptions& options,
                const PetscNullSpace& null_space = {})
-      : matrix_(Matrix(-M), layout), krylov_(matrix_, options, null_space) {}
+      : matrix_(negated(M), layout), released_(release(M)), krylov_(matrix_, options, null_space) {}
   int solve(const Eigen::VectorXd& b, Eigen::VectorXd& q) override { return krylov_.solve(-b, q); }
   // PETSc's copy is of -M, so that no second copy is kept.
   bool multiply_rows(const Eigen::VectorXd& q, Eigen::VectorXd& y) override {
@@ -99,7 +103,16 @@ class PetscBackend final : public PoissonSolverBackend {
   }
 
  private:
+  static const Matrix& negated(Matrix& M) {
+    M *= -1.0;
+    return M;
+  }
+  static bool release(Matrix& M) {
+    Matrix().swap(M);
+    return true;
+  }
   PetscMatrix matrix_;
+  bool released_;  // M freed: between matrix_ and krylov_, in the order of construction
   PetscKrylov krylov_;
   PetscProduct product_{matrix_};  // multiply_rows'
 };
@@ -122,9 +135,21 @@ Eigen::VectorXd left_null_vector(const Matrix& A, int k) {
 // The same y by a PETSc solve of (-A^T with row k pinned) y = e_k (the
 // pinned row's sign kept positive for AMG), to 1e-2 of the tolerance; A^T
 // is PETSc's transpose of the distributed -A, so no rank needs A's columns.
-Eigen::VectorXd petsc_left_null_vector(const Matrix& A, int k, const RowSplit& layout, PoissonSolverOptions options) {
+// A is negated in place for PETSc's copy of -A and restored (exactly), so
+// that no Eigen copy of -A is made.
+Eigen::VectorXd petsc_left_null_vector(Matrix& A, int k, const RowSplit& layout, PoissonSolverOptions options) {
   options.tolerance = std::max(1e-14, 1e-2 * options.tolerance);
-  const PetscMatrix pinned(PetscMatrix(Matrix(-A), layout), PetscMatrix::PinnedTranspose{k});
+  std::optional<PetscMatrix> negated;
+  A *= -1.0;
+  try {
+    negated.emplace(A, layout);
+  } catch (...) {
+    A *= -1.0;
+    throw;
+  }
+  A *= -1.0;
+  const PetscMatrix pinned(*negated, PetscMatrix::PinnedTranspose{k});
+  negated.reset();
   PetscKrylov krylov(pinned, options);
   Eigen::VectorXd e = Eigen::VectorXd::Zero(A.rows());
   e[k] = 1.0;
@@ -150,6 +175,7 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
   if (petsc_kind) petsc_require();  // before PETSc's split is asked for
   if (!petsc_kind && rows.distributed())
     throw std::invalid_argument("pressure solver: Eigen's solvers run on one rank; use amg, gamg or mumps on several");
+  n_ = A_.rows();
   split_ = !petsc_kind ? RowSplit::whole(A_.rows()) : rows.rows() != 0 ? rows : RowSplit(A_.rows());
   // On several ranks each keeps its own rows of A alone (a replicated A loses the others).
   if (split_.distributed())
@@ -179,7 +205,9 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     }
     if (null_spaces) left_null_ = petsc_left_null_vector(A_, pinned_, split_, settings);  // before the solver that takes it
   }
-  const Matrix& system = is_modified ? modified : A_;
+  // A PETSc backend frees the matrix it is given (A_ is then needed no more:
+  // where it is, for a pinned row's left null vector, the system is `modified`).
+  Matrix& system = is_modified ? modified : A_;
   DirectBackend* direct = nullptr;
   PetscBackend* petsc = nullptr;
   switch (settings.kind) {
@@ -229,10 +257,9 @@ PoissonSolver::PoissonSolver(Matrix A, Matrix A_s, const PoissonSolverOptions& s
     if (!found && split_.distributed())
       throw std::runtime_error("pressure solver: the left null vector of A did not come from the LU factors");
     if (!found) left_null_ = left_null_vector(A_, pinned_);
-    shift_ = Eigen::VectorXd::Ones(A_.rows());
+    shift_ = Eigen::VectorXd::Ones(n_);
     left_null_ /= left_null_.dot(shift_);  // y.z = 1
   }
-  n_ = A_.rows();
   if (petsc != nullptr) {
     // The residual through PETSc's copy of the solved matrix; with a pinned
     // row, that row of A is kept apart (on the rank that owns it).

@@ -83,7 +83,7 @@ class PoissonSolver {
   bool singular() const { return mean_weights_.size() > 0; }
 
  private:
-  Matrix A_;       // during set-up only (freed at its end: the backend holds its own copy)
+  Matrix A_;       // during set-up only (freed at its end, or by a PETSc backend once its copy is made)
   Eigen::Index n_ = 0;  // unknowns
   // This rank's block of the unknowns (the given split or PETSc's with a
   // PETSc solver, all of them with Eigen's): each rank checks its share of
