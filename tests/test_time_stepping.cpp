@@ -344,6 +344,7 @@ TEST(AndersonAcceleration, AFullWindowThatNoLongerReducesTheResidualIsCleared) {
     ASSERT_EQ(anderson.history(), pairs) << "iteration " << k << ", |f| " << f;
   }
   EXPECT_GE(clears, 1);  // the rule was exercised
+  EXPECT_EQ(anderson.stalled_windows(), clears);
 }
 
 // The steady mode's answer is time marching's: the Re = 100 cavity on 30 x 30

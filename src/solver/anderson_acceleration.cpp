@@ -78,7 +78,10 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
     }
     // A full window that has not reduced |f|_W by 10 %: start it again.
     const double f_norm = std::sqrt(split_.sum(f.dot(weights_.cwiseProduct(f))));
-    if (pairs_ == depth_ && !(f_norm <= stagnation_ratio * residual_norms_.front())) clear_history();
+    if (pairs_ == depth_ && !(f_norm <= stagnation_ratio * residual_norms_.front())) {
+      clear_history();
+      ++stalled_windows_;
+    }
     if (pairs_ == depth_) drop_oldest();
     residual_norms_.push_back(f_norm);
     if (static_cast<int>(residual_norms_.size()) > depth_) residual_norms_.pop_front();

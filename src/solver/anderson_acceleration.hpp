@@ -50,6 +50,7 @@ class AndersonAcceleration {
   // Forgets the history (the map g has changed, e.g. a new pseudo-time step).
   void restart();
   int history() const { return pairs_; }
+  long stalled_windows() const { return stalled_windows_; }  // histories cleared because a full window stalled
 
  private:
   static constexpr double stagnation_ratio = 0.9;  // a full window must cut |f|_W by this factor, or restart
@@ -68,6 +69,7 @@ class AndersonAcceleration {
   std::deque<double> residual_norms_;  // |f|_W of the last m iterates since the history was cleared, oldest first
   Eigen::VectorXd x_last_, f_last_;
   bool have_last_ = false;
+  long stalled_windows_ = 0;
 };
 
 }  // namespace eisph

@@ -87,7 +87,10 @@ MethodRecord EisphSolver::record(double) const {
   MethodRecord r{{}, {}, pressure_and_loss_summary(pressure_unknowns(), poisson_setup_seconds(), pressure_singular(),
                                                    interpolated_mirror_points(), ParticleLoss{})};
   r.summary["momentum_balance"] = momentum_balance_summary();
-  if (anderson_) r.summary["anderson_rejections"] = anderson_rejections_;  // accelerated states the safeguard dropped
+  if (anderson_) {
+    r.summary["anderson_rejections"] = anderson_rejections_;  // accelerated states the safeguard dropped
+    r.summary["anderson_stalled_windows"] = anderson_->stalled_windows();  // histories cleared as stalled
+  }
   return r;
 }
 
