@@ -268,6 +268,9 @@ TEST(AndersonAcceleration, SolvesALinearFixedPointInAboutAsManyStepsAsDistinctEi
 // least-squares fit of f by the last three pairs (Householder QR of
 // W^1/2 dF), to round-off (1e-10 of |x|: the Gram matrix's normal equations
 // lose about half of the digits QR keeps, and dF's condition here is ~1e2).
+// (Not the column-pivoting QR: libgmsh exports its own instantiation of
+// Eigen's ColPivHouseholderQR<MatrixXd>, and one here interposes it, which
+// crashed gmsh's meshing under AddressSanitizer.)
 TEST(AndersonAcceleration, AWrappedHistoryGivesTheWindowedLeastSquaresIterates) {
   const int n = 40, depth = 3;
   const double beta = 0.5;
@@ -294,7 +297,7 @@ TEST(AndersonAcceleration, AWrappedHistoryGivesTheWindowedLeastSquaresIterates) 
     Eigen::VectorXd expected = xs.back() + beta * fs.back();
     if (pairs > 0) {
       const Eigen::VectorXd gamma =
-          (root_w.asDiagonal() * df).colPivHouseholderQr().solve(root_w.cwiseProduct(fs.back()));
+          (root_w.asDiagonal() * df).householderQr().solve(root_w.cwiseProduct(fs.back()));
       expected -= (dx + beta * df) * gamma;
     }
     x = anderson.next(x, g(x));
