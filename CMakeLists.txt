@@ -55,6 +55,13 @@ if(NOT MPI_CXX_FOUND)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Our objects' symbols stay ours: libgmsh exports its own instantiations of
+# Eigen's templates (aligned_malloc, ColPivHouseholderQR, PartialPivLU, ...),
+# and an executable that defines the same symbols with default visibility
+# interposes them, so that gmsh's calls run our copies, built with another
+# Eigen and other flags (an out-of-line ColPivHouseholderQR in a test made
+# gmsh's meshing free memory it had not allocated, under AddressSanitizer).
+add_compile_options(-fvisibility=hidden -fvisibility-inlines-hidden)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3 -march=x86-64-v2)
 endif()

@@ -268,9 +268,8 @@ TEST(AndersonAcceleration, SolvesALinearFixedPointInAboutAsManyStepsAsDistinctEi
 // least-squares fit of f by the last three pairs (Householder QR of
 // W^1/2 dF), to round-off (1e-10 of |x|: the Gram matrix's normal equations
 // lose about half of the digits QR keeps, and dF's condition here is ~1e2).
-// (Not the column-pivoting QR: libgmsh exports its own instantiation of
-// Eigen's ColPivHouseholderQR<MatrixXd>, and one here interposes it, which
-// crashed gmsh's meshing under AddressSanitizer.)
+// (An out-of-line ColPivHouseholderQR<MatrixXd> here once interposed
+// libgmsh's own instantiation: CMakeLists.txt, -fvisibility=hidden.)
 TEST(AndersonAcceleration, AWrappedHistoryGivesTheWindowedLeastSquaresIterates) {
   const int n = 40, depth = 3;
   const double beta = 0.5;
