@@ -14,8 +14,8 @@
 // A full history that no longer reduces the residual is cleared (restarted
 // Anderson, as restarted GMRES): when |f_k|_W > 0.9 |f_{k-m}|_W, the pairs
 // span directions that stopped helping, and the window starts again from
-// the newest pair. (Measured on the shipped steady cases, a sliding window
-// alone stalled the uniform duct for ~1,400 steps at a residual of 8e-3.)
+// the newest pair (validation/README.md, "The Anderson history's Gram
+// matrix, and restarts").
 //
 // The history is two blocks of m columns, dF and dE = dX + beta dF (all the
 // update needs of dX), used as a ring: a new pair takes the column of the
