@@ -76,8 +76,9 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
       df_.resize(count, depth_);
       de_.resize(count, depth_);
     }
+    const Eigen::VectorXd w_f = weights_.cwiseProduct(f);
     // A full window that has not reduced |f|_W by 10 %: start it again.
-    const double f_norm = std::sqrt(split_.sum(f.dot(weights_.cwiseProduct(f))));
+    const double f_norm = std::sqrt(split_.sum(f.dot(w_f)));
     if (pairs_ == depth_ && !(f_norm <= stagnation_ratio * residual_norms_.front())) {
       clear_history();
       ++stalled_windows_;
@@ -92,7 +93,7 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
     // The Gram matrix's new column dF^T W df_new and the right-hand side
     // dF^T W f, reduced over the ranks together.
     const Eigen::Index m = pairs_;
-    const Eigen::VectorXd w_new = weights_.cwiseProduct(df_.col(newest)), w_f = weights_.cwiseProduct(f);
+    const Eigen::VectorXd w_new = weights_.cwiseProduct(df_.col(newest));
     Eigen::VectorXd dots(2 * m);
     for (const Run& run : runs(oldest_, m, depth_)) {
       if (run.count == 0) continue;
