@@ -170,11 +170,7 @@ void KrylovPressureSolver::build_preconditioner(const Matrix& A_s) {
     options.kind = PressureSolver::amg;
     options.tolerance = settings_.tolerance;
     options.max_iterations = settings_.max_iterations;
-    // Flexible GMRES: the preconditioned directions are kept, so the answer
-    // needs no last preconditioner application (right-preconditioned GMRES
-    // spends one a solve, two a step, on it); the same iterates in exact
-    // arithmetic. The caller's options come after and win.
-    options.petsc_options = "-ksp_type fgmres " + settings_.petsc_options;
+    options.petsc_options = settings_.petsc_options;  // flexible GMRES by default (linalg/petsc_krylov.hpp)
     options.petsc_prefix = settings_.petsc_prefix;
     petsc_ = std::make_unique<PetscKrylov>(*petsc_built_, options);
     ++builds_;

@@ -22,10 +22,14 @@ const char* default_options(PressureSolver kind) {
     // hypre's l1 Gauss-Seidel, forward down and backward up: 9 iterations a step against PETSc's
     // default symmetric hybrid SOR's 8, each cheaper (cavity N = 110: 27 against 37 ms; N = 220:
     // 124 against 173 ms a step), and hypre's choice for parallel runs.
+    // Flexible GMRES keeps the preconditioned directions, so the solution
+    // needs no last application of the preconditioner, which right-
+    // preconditioned GMRES spends on each solve: the same iterates in exact
+    // arithmetic, one V-cycle less a solve.
     case PressureSolver::amg:
-      return "-ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg "
+      return "-ksp_type fgmres -pc_type hypre -pc_hypre_type boomeramg "
              "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel";
-    case PressureSolver::gamg: return "-ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true";
+    case PressureSolver::gamg: return "-ksp_type fgmres -pc_type gamg -pc_gamg_sym_graph true";
     case PressureSolver::mumps: return "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps";
     default: throw std::invalid_argument(std::string("PetscKrylov: \"") + to_string(kind) + "\" is not a PETSc solver");
   }
@@ -194,8 +198,11 @@ int PetscKrylov::finish(const char* what) {
 
 int PetscKrylov::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   b_.assign(b);
-  if (x.size() == b.size()) x_.assign(x);
-  else petsc_check(VecSet(x_.get(), 0.0), "VecSet");
+  // A zero guess is said so, which spares KSP the product A x0 of its first residual.
+  const bool zero_guess = x.size() != b.size() || (x.array() == 0.0).all();
+  if (zero_guess) petsc_check(VecSet(x_.get(), 0.0), "VecSet");
+  else x_.assign(x);
+  if (!direct_) petsc_check(KSPSetInitialGuessNonzero(ksp_, zero_guess ? PETSC_FALSE : PETSC_TRUE), "KSPSetInitialGuessNonzero");
   petsc_check(KSPSolve(ksp_, b_.get(), x_.get()), "KSPSolve");
   const int iterations = finish("solve");
   x_.copy_to(x);

@@ -14,15 +14,18 @@
 // the set-up does not read (misspelt, or not an option of this solver) is an
 // error (std::invalid_argument), not silently ignored.
 // The defaults:
-//   amg    -ksp_type gmres -ksp_pc_side right -pc_type hypre -pc_hypre_type boomeramg
+//   amg    -ksp_type fgmres -pc_type hypre -pc_hypre_type boomeramg
 //          -pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel
 //          -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel
-//   gamg   -ksp_type gmres -ksp_pc_side right -pc_type gamg -pc_gamg_sym_graph true
+//   gamg   -ksp_type fgmres -pc_type gamg -pc_gamg_sym_graph true
 //   mumps  -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps
-// GMRES because the matrices are not symmetric; preconditioned on the right
-// so that the test |b - A x| <= tolerance |b| (PETSc's default test with
-// rtol = tolerance, atol = 0) is on the true residual. The iterative solves
-// start from the x passed in (a warm start).
+// GMRES because the matrices are not symmetric, flexible GMRES because it
+// is preconditioned on the right, so that the test |b - A x| <= tolerance |b|
+// (PETSc's default test with rtol = tolerance, atol = 0) is on the true
+// residual, without the extra preconditioner application with which plain
+// right-preconditioned GMRES forms its solution. The iterative solves start
+// from the x passed in (a warm start; a zero x is passed to KSP as a zero
+// guess, whose first residual needs no product).
 //
 // The options are in PETSc's global database only while the solver is set
 // up (the .cpp's ScopedOptions), so that solvers made one after the other
