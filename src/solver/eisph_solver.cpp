@@ -291,8 +291,8 @@ MomentumSolveStats EisphSolver::implicit_predictor(double& dt_p) {
   return stats;
 }
 
-// y = A x, and y = A x + B z: this rank's rows of the particles, then gathered
-// whole on every rank (on one rank, the product itself).
+// y = A x: this rank's rows of the particles, then gathered whole on every
+// rank (on one rank, the product itself).
 void EisphSolver::multiply(const SparseView& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
   y.resize(A.rows());
@@ -300,12 +300,47 @@ void EisphSolver::multiply(const SparseView& A, const Eigen::VectorXd& x, Eigen:
   particle_split_.gather(y);
 }
 
-void EisphSolver::multiply(const SparseView& A, const Eigen::VectorXd& x, const SparseView& B,
-                           const Eigen::VectorXd& z, Eigen::VectorXd& y) const {
-  const Eigen::Index first = particle_split_.first(), count = particle_split_.size();
-  y.resize(A.rows());
-  y.segment(first, count) = A.middleRows(first, count) * x + B.middleRows(first, count) * z;
-  particle_split_.gather(y);
+// G p and D (u, v) in one pass over L's pattern (which D and G share) for
+// both components, on this rank's rows, then gathered. Each component's sum
+// runs in the pattern's order, as a product with one operator does, and D's
+// two are added last, so the results are those of the separate products.
+void EisphSolver::gradient_of(const Eigen::VectorXd& p, Eigen::VectorXd& gx, Eigen::VectorXd& gy) const {
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* column = laplacian_.innerIndexPtr();
+  const double* ax = gradient_.x.valuePtr();
+  const double* ay = gradient_.y.valuePtr();
+  gx.resize(laplacian_.rows());
+  gy.resize(laplacian_.rows());
+  for (Eigen::Index a = particle_split_.first(); a < particle_split_.end(); ++a) {
+    double sx = 0, sy = 0;
+    for (int e = outer[a]; e < outer[a + 1]; ++e) {
+      const double pb = p[column[e]];
+      sx += ax[e] * pb;
+      sy += ay[e] * pb;
+    }
+    gx[a] = sx;
+    gy[a] = sy;
+  }
+  particle_split_.gather(gx);
+  particle_split_.gather(gy);
+}
+
+void EisphSolver::divergence_of(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& d) const {
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* column = laplacian_.innerIndexPtr();
+  const double* dx = divergence_.x.valuePtr();
+  const double* dy = divergence_.y.valuePtr();
+  d.resize(laplacian_.rows());
+  for (Eigen::Index a = particle_split_.first(); a < particle_split_.end(); ++a) {
+    double sx = 0, sy = 0;
+    for (int e = outer[a]; e < outer[a + 1]; ++e) {
+      const int b = column[e];
+      sx += dx[e] * u[b];
+      sy += dy[e] * v[b];
+    }
+    d[a] = sx + sy;
+  }
+  particle_split_.gather(d);
 }
 
 double EisphSolver::steady_equation_residual() const {
@@ -430,8 +465,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   // 1. Predictor.
   auto start = Clock::now();
   if (stabilised) {
-    multiply(gradient_.x, state_.p, grad_px_);
-    multiply(gradient_.y, state_.p, grad_py_);
+    gradient_of(state_.p, grad_px_, grad_py_);
   }
   double dt_p = dt_;
   if (momentum_) {
@@ -447,7 +481,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   //    paper       q = p^{n+1}:        A q = rho/dt_p D u* - S L p_fixed
   //    stabilised  q = p^{n+1} - p^n:  see add_stabilised_source()
   start = Clock::now();
-  multiply(divergence_.x, u_star_, divergence_.y, v_star_, div_star_);
+  divergence_of(u_star_, v_star_, div_star_);
   rhs_ = (rho_ / dt_p) * (boundary_.unknown_rows() * div_star_);
   if (stabilised) add_stabilised_source(rhs_, dt_p);
   else rhs_ -= fixed_source_;
@@ -465,8 +499,7 @@ StepResult EisphSolver::take_step(double max_dt) {
   //    dummies take it from the particles they depend on).
   start = Clock::now();
   q_all_ = boundary_.pressure_prolongation() * q_;
-  multiply(gradient_.x, q_all_, grad_qx_);
-  multiply(gradient_.y, q_all_, grad_qy_);
+  gradient_of(q_all_, grad_qx_, grad_qy_);
   Eigen::VectorXd u_new = u_star_ - (dt_p / rho_) * grad_qx_;
   Eigen::VectorXd v_new = v_star_ - (dt_p / rho_) * grad_qy_;
   boundary_.apply_velocity(u_new, v_new);
@@ -516,7 +549,7 @@ void EisphSolver::add_stabilised_source(Eigen::VectorXd& rhs, double dt_p) {
   multiply(laplacian_, state_.p, work_);
   const Eigen::VectorXd lp = boundary_.unknown_rows() * work_;  // L p^n (dummies hold P q)
   boundary_.apply_homogeneous(grad_px_, grad_py_);              // B G p^n
-  multiply(divergence_.x, grad_px_, divergence_.y, grad_py_, work_);
+  divergence_of(grad_px_, grad_py_, work_);
   const Eigen::VectorXd dgp = boundary_.unknown_rows() * work_;
   rhs -= (tau_ / dt_p) * (lp - dgp);
   rhs = omega_ * (rhs.cwiseProduct(fluid_rows_) - lp.cwiseProduct(wall_rows_));

@@ -109,8 +109,8 @@ class EisphSolver final : public FlowSolver {
   MomentumSolveStats implicit_predictor(double& dt_p);
   void add_stabilised_source(Eigen::VectorXd& rhs, double dt_p);
   void multiply(const SparseView& A, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  void multiply(const SparseView& A, const Eigen::VectorXd& x, const SparseView& B, const Eigen::VectorXd& z,
-                Eigen::VectorXd& y) const;
+  void gradient_of(const Eigen::VectorXd& p, Eigen::VectorXd& gx, Eigen::VectorXd& gy) const;   // G p
+  void divergence_of(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& d) const;  // D (u, v)
   void accelerate(const Eigen::VectorXd& x_before, StepResult& result);
   void set_body_spin(double time);
   Eigen::VectorXd pack_state() const;

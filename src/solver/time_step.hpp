@@ -64,17 +64,19 @@ class ConvectiveTimeStep {
     for (std::size_t a = 0; a < particles.size(); ++a)
       if (particles.kind[a] != ParticleKind::dummy) {
         index_.push_back(static_cast<Eigen::Index>(a));
-        spacing_.push_back(particles.spacing_of(a));
+        inverse_spacing2_.push_back(1.0 / (particles.spacing_of(a) * particles.spacing_of(a)));
       }
   }
-  // min_a s_a / |u_a|, at most dx / U_ref.
+  // min_a s_a / |u_a|, at most dx / U_ref: from the largest |u_a|^2 / s_a^2,
+  // so that the loop takes no square root.
   double transit_time(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
-    double transit = start_transit_;
+    double rate = 1.0 / (start_transit_ * start_transit_);  // (|u| / s)^2
     for (std::size_t k = 0; k < index_.size(); ++k) {
-      const double speed = std::hypot(u[index_[k]], v[index_[k]]);
-      if (speed * transit > spacing_[k]) transit = spacing_[k] / speed;
+      const double ua = u[index_[k]], va = v[index_[k]];
+      const double r = (ua * ua + va * va) * inverse_spacing2_[k];
+      if (r > rate) rate = r;  // a NaN is passed over, as before (the blow-up is caught by the step's checks)
     }
-    return transit;
+    return 1.0 / std::sqrt(rate);
   }
   // previous <= 0: no growth bound (the first step, or steady pseudo-time).
   double next(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double previous) const {
@@ -90,7 +92,7 @@ class ConvectiveTimeStep {
   double start_transit_;
   double viscous_dt_ = std::numeric_limits<double>::infinity();
   std::vector<Eigen::Index> index_;
-  std::vector<double> spacing_;
+  std::vector<double> inverse_spacing2_;  // 1 / s_a^2
 };
 
 // The step that lands on an output time max_dt ahead: dt itself while at
