@@ -259,10 +259,11 @@ class PetscCavityRun : public eisph::testing::ScratchDirTest {};
 // The Re = 100 cavity at N = 30 in the steady mode (as read_case makes it)
 // with amg and with direct: the same steady state. Both stop when the steady
 // residual is below 1e-5 U^2/L; amg stops at the steady mode's default
-// tolerance (1e-4 of |b|), so the two runs take different paths to the same
-// fixed point and stop at states within ~the steady tolerance of it.
-// Measured (printed): 115 and 121 steps, the centreline profiles 1.2e-6 U
-// apart (1e-7 when amg solved to 1e-10); bound 1e-5 U.
+// tolerance (1e-2 of |b|, two AMG iterations a step), so the two runs take
+// different paths to the same fixed point and stop at states within ~the
+// steady tolerance of it. Measured (printed): 113 and 113 steps, the
+// centreline profiles 1.0e-6 U apart (1.2e-6 at the old default 1e-4, 1e-7
+// when amg solved to 1e-10); bound 1e-5 U.
 TEST_F(PetscCavityRun, AmgReachesTheDirectSteadyState) {
   const auto file = write_file("cavity.toml", "[cavity]\nn = 30\n[fluid]\nnu = 0.01\n[time]\nmode = \"steady\"\n");
   std::vector<Eigen::VectorXd> u_line, v_line;
