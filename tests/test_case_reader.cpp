@@ -101,6 +101,20 @@ TEST_F(CaseReaderTypes, SteadyModeNeedsTheStabilisedProjection) {
   EXPECT_CONTAINS(message, "stabilised");
 }
 
+// The pressure tolerance when solver.tolerance is not given: 1e-10 in
+// transient runs; in the steady mode 1e-2 with algebraic multigrid, 1e-4 with
+// Eigen's Krylov solvers (src/solver/flow_options.hpp gives the measurements);
+// a tolerance in the file wins.
+TEST_F(CaseReaderTypes, PressureToleranceFollowsTheModeAndTheSolver) {
+  const auto file = write_case("[time]\nmode = \"steady\"\n");
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=amg"}).solver.tolerance, 1e-2);
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=gamg"}).solver.tolerance, 1e-2);
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=bicgstab"}).solver.tolerance, 1e-4);
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=cg"}).solver.tolerance, 1e-4);
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=amg", "solver.tolerance=1e-6"}).solver.tolerance, 1e-6);
+  EXPECT_EQ(read_case(file, {"solver.pressure_solver=amg", "time.mode=transient"}).solver.tolerance, 1e-10);
+}
+
 TEST_F(CaseReaderTypes, NeumannWallPressureNeedsTheStabilisedProjection) {
   const std::string message =
       error_of(write_case("[solver]\nprojection = \"nonincremental\"\nwall_pressure = \"neumann\"\n"));

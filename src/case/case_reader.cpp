@@ -1110,8 +1110,13 @@ void resolve_method_settings(CaseConfig& config, const KeyOrigins& origins) {
     if (!origins.has("time.cfl")) config.time.cfl = steady ? steady_default_cfl : transient_default_cfl;
     if (!origins.has("solver.momentum_tolerance"))
       config.solver.momentum_tolerance = steady ? steady_default_momentum_tolerance : transient_default_momentum_tolerance;
-    if (!origins.has("solver.tolerance"))
-      config.solver.tolerance = steady ? steady_default_pressure_tolerance : transient_default_pressure_tolerance;
+    if (!origins.has("solver.tolerance")) {
+      const bool multigrid = config.solver.pressure_solver == PressureSolver::amg ||
+                             config.solver.pressure_solver == PressureSolver::gamg;
+      config.solver.tolerance = !steady   ? transient_default_pressure_tolerance
+                                : multigrid ? steady_default_multigrid_pressure_tolerance
+                                            : steady_default_pressure_tolerance;
+    }
     if (steady && !origins.has("time.max_steps")) config.time.max_steps = steady_default_max_steps;
     if (steady && !implicit)
       origins.fail("time.mode", "\"steady\" needs solver.momentum = \"implicit\" (its pseudo-time steps are far beyond "

@@ -102,11 +102,16 @@ inline constexpr double steady_default_momentum_tolerance = 1e-3;
 // The iterative pressure solvers' relative residual when solver.tolerance is
 // not given: transient runs need the projection's increment accurately; the
 // steady mode's fixed point (q = 0) does not depend on it (README, "Linear
-// algebra on PETSc"), so its pseudo-time steps solve loosely: two AMG
-// iterations a step (1e-1, one iteration, took the mesh duct to its defect
-// state and the mesh cylinder 40 % more steps; validation/README.md).
+// algebra on PETSc"), so its pseudo-time steps solve loosely. With algebraic
+// multigrid (amg, gamg), which reduces every part of the error alike, to
+// 1e-2: two AMG iterations a step (1e-1, one iteration, took the mesh duct to
+// its defect state and the mesh cylinder 40 % more steps). Eigen's BiCGSTAB
+// and CG leave smooth error behind at 1e-2 (N = 60 cavity: 857 and 2,101
+// steps against 784 and 1,263 at 1e-4), so they keep 1e-4
+// (validation/README.md, "The steady mode's pressure tolerance").
 inline constexpr double transient_default_pressure_tolerance = 1e-10;
-inline constexpr double steady_default_pressure_tolerance = 1e-2;
+inline constexpr double steady_default_pressure_tolerance = 1e-4;
+inline constexpr double steady_default_multigrid_pressure_tolerance = 1e-2;
 inline constexpr int steady_default_max_steps = 20000;
 inline constexpr double mesh_default_pressure_stabilisation = 0.5;
 
