@@ -1,5 +1,5 @@
-// Tests of the quartic kernel (normalisation, support, smoothness, derivative,
-// lattice sums) and of the cell-list neighbour search against a brute-force
+// Tests of the quartic kernel (normalisation in 1, 2 and 3 dimensions,
+// support, smoothness, derivative, lattice sums in 2-D and 3-D) and of the cell-list neighbour search against a brute-force
 // O(N^2) search on the cavity lattice.
 #include "kernel/quartic_kernel.hpp"
 
@@ -25,9 +25,11 @@ constexpr double pi = std::numbers::pi;
 
 double alpha_of(double h) { return 96.0 / (1199.0 * pi * h * h); }
 
-// int_0^{2.5h} 2 pi r W(r) dr by 5-point Gauss-Legendre on sub-intervals of
-// the three polynomial pieces; r W(r) is a degree-5 polynomial on each piece,
-// so the rule is exact and only round-off remains.
+// The integral of W over R^d, d = k.dimension(): int_0^{2.5h} S_d(r) W(r) dr
+// with the measure of the sphere S_1 = 2, S_2 = 2 pi r, S_3 = 4 pi r^2, by
+// 5-point Gauss-Legendre on sub-intervals of the three polynomial pieces;
+// S_d W is a polynomial of degree at most 6 on each piece, so the rule (exact
+// to degree 9) is exact and only round-off remains.
 double kernel_integral(const QuarticKernel& k) {
   constexpr std::array<double, 5> node = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
                                           0.9061798459386640};
@@ -43,7 +45,8 @@ double kernel_integral(const QuarticKernel& k) {
       const double mid = breaks[p] + (s + 0.5) * width;
       for (std::size_t g = 0; g < node.size(); ++g) {
         const double r = mid + 0.5 * width * node[g];
-        sum += 0.5 * width * weight[g] * 2.0 * pi * r * k.value(r);
+        const double sphere = k.dimension() == 1 ? 2.0 : k.dimension() == 2 ? 2.0 * pi * r : 4.0 * pi * r * r;
+        sum += 0.5 * width * weight[g] * sphere * k.value(r);
       }
     }
   }
@@ -55,6 +58,53 @@ TEST(KernelNormalisation, IntegralOverThePlaneIsOne) {
     const QuarticKernel k(h);
     // Exact quadrature of a piecewise polynomial: round-off only (~20 terms of size 1e-1).
     EXPECT_NEAR(kernel_integral(k), 1.0, 1e-12) << "h = " << h;
+  }
+}
+
+TEST(KernelNormalisation, IntegralOverTheLineAndSpaceIsOne) {
+  for (const int dimension : {1, 3})
+    for (const double h : {1.0, 0.02, 1.2 / 60}) {
+      const QuarticKernel k(h, dimension);
+      EXPECT_EQ(k.dimension(), dimension);
+      EXPECT_NEAR(kernel_integral(k), 1.0, 1e-12) << "d = " << dimension << ", h = " << h;
+    }
+  EXPECT_EQ(QuarticKernel(1.0).dimension(), 2);
+  // The value at 0 in 3-D: w(0) / (20 pi h^3) (w(0) = 14.375, next test).
+  EXPECT_NEAR(QuarticKernel(0.5, 3).value(0.0), 14.375 / (20 * pi * 0.125), 1e-15 * 14.375 / (20 * pi * 0.125));
+  EXPECT_THROW(QuarticKernel(1.0, 0), std::invalid_argument);
+  EXPECT_THROW(QuarticKernel(1.0, 4), std::invalid_argument);
+}
+
+// In 3-D on the cubic lattice (i, j, k) dx, V = dx^3, h = 1.2 dx as in 2-D:
+// the zeroth moment sum_b V W_ab and the first moment -sum_b V x_ab grad_a W_ab
+// (diagonal; the off-diagonal entries cancel by symmetry).
+TEST(KernelLatticeSums, ThreeDimensionalMomentsAreNearlyOneAndIdentity) {
+  const double dx = 1.0 / 40;
+  for (const double f : {1.2, 2.0}) {
+    const QuarticKernel k(f * dx, 3);
+    const double V = dx * dx * dx;
+    const int reach = static_cast<int>(std::ceil(QuarticKernel::support_factor * f)) + 1;
+    double s = 0, mxx = 0, mzz = 0, mxy = 0;
+    for (int l = -reach; l <= reach; ++l)
+      for (int j = -reach; j <= reach; ++j)
+        for (int i = -reach; i <= reach; ++i) {
+          const double rx = -i * dx, ry = -j * dx, rz = -l * dx;
+          const double r = std::sqrt(rx * rx + ry * ry + rz * rz);
+          s += V * k.value(r);
+          if (r == 0) continue;
+          const double g = k.derivative(r) / r;  // grad_a W_ab = g x_ab
+          mxx -= V * rx * g * rx;
+          mzz -= V * rz * g * rz;
+          mxy -= V * rx * g * ry;
+        }
+    // Lattice-sum (aliasing) errors, measured S - 1 = 1.79e-5 and M - 1 =
+    // 4.26e-3 at h/dx = 1.2, 4.5e-6 and -1.08e-4 at 2: bounds with a margin of
+    // about 2 (a wrong alpha_3, even by a factor 1 + 1e-3, fails the S bound).
+    const double s_tol = f < 1.5 ? 4e-5 : 1e-5, m_tol = f < 1.5 ? 8e-3 : 2.5e-4;
+    EXPECT_NEAR(s, 1.0, s_tol) << "h/dx = " << f;
+    EXPECT_NEAR(mxx, 1.0, m_tol) << "h/dx = " << f;
+    EXPECT_NEAR(mzz, mxx, 1e-13) << "h/dx = " << f;  // the cube's symmetry: round-off only
+    EXPECT_NEAR(mxy, 0.0, 1e-13) << "h/dx = " << f;
   }
 }
 
