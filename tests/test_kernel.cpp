@@ -1,6 +1,7 @@
 // Tests of the quartic kernel (normalisation in 1, 2 and 3 dimensions,
-// support, smoothness, derivative, lattice sums in 2-D and 3-D) and of the cell-list neighbour search against a brute-force
-// O(N^2) search on the cavity lattice.
+// support, smoothness, derivative, lattice sums in 2-D and 3-D) and of the
+// cell-list neighbour search against a brute-force O(N^2) search on the
+// cavity lattice and on jittered 3-D blocks.
 #include "kernel/quartic_kernel.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <numbers>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "geometry/cavity.hpp"
@@ -398,6 +400,80 @@ TEST(NeighbourPairs, GeometryAndKernelGradientAreConsistent) {
       EXPECT_LE(pairs.gx[e] * pairs.rx[e] + pairs.gy[e] * pairs.ry[e], 0.0);
     }
   }
+}
+
+// Three dimensions: a jittered 7 x 6 x 5 block of points, uniform or with a
+// spacing that varies (h_ab = (h_a + h_b)/2), and periodic in x; every pair
+// set equal to a brute-force search with the same criterion, the z parts
+// consistent, and W with the 3-D normalisation.
+ParticleSet jittered_block(bool graded, bool periodic) {
+  ParticleSet p;
+  p.dx = 0.1;
+  unsigned seed = 12345;
+  const auto jitter = [&] {  // in [-0.2, 0.2) dx, reproducible
+    seed = seed * 1103515245u + 12345u;
+    return 0.1 * (0.4 * static_cast<double>((seed >> 8) & 0xffff) / 65536.0 - 0.2);
+  };
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 7; ++i) {
+        p.add((i + 0.5) * 0.1 + jitter(), (j + 0.5) * 0.1 + jitter(), 1e-3, ParticleKind::fluid);
+        p.z.push_back((k + 0.5) * 0.1 + jitter());
+        if (graded) p.spacing.push_back(0.1 * (1.0 + 0.1 * i));
+      }
+  if (periodic) {
+    p.period_x = 0.7;  // the cell list needs three supports in a period: 3 x 2.5 x 0.9 x 0.1 = 0.675 m at h/dx = 0.9
+    p.x_origin = 0.0;
+  }
+  return p;
+}
+
+TEST(NeighbourPairs, ThreeDimensionalSetsAsBruteForceSearch) {
+  for (const auto& [graded, periodic, h_over_dx] : {std::tuple{false, false, 1.2}, std::tuple{true, false, 1.2},
+                                                   std::tuple{false, true, 0.9}}) {
+    const ParticleSet p = jittered_block(graded, periodic);
+    ASSERT_EQ(p.dimension(), 3);
+    const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+    ASSERT_EQ(pairs.rz.size(), pairs.size());
+    ASSERT_EQ(pairs.gz.size(), pairs.size());
+    std::size_t total = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      std::set<int> brute;
+      for (std::size_t b = 0; b < p.size(); ++b) {
+        const double rx = p.separation_x(p.x[a], p.x[b]), ry = p.y[a] - p.y[b], rz = p.z[a] - p.z[b];
+        const double support = QuarticKernel::support_factor * 0.5 *
+                               (smoothing_length(p, a, h_over_dx) + smoothing_length(p, b, h_over_dx));
+        if (b != a && !(rx * rx + ry * ry + rz * rz >= support * support)) brute.insert(static_cast<int>(b));
+      }
+      const std::set<int> found(pairs.neighbour.begin() + static_cast<std::ptrdiff_t>(pairs.offset[a]),
+                                pairs.neighbour.begin() + static_cast<std::ptrdiff_t>(pairs.offset[a + 1]));
+      EXPECT_EQ(found.size(), pairs.offset[a + 1] - pairs.offset[a]) << "duplicates at a = " << a;
+      EXPECT_EQ(found, brute) << "graded " << graded << ", periodic " << periodic << ", a = " << a;
+      total += brute.size();
+      for (std::size_t e = pairs.offset[a]; e < pairs.offset[a + 1]; ++e) {
+        const auto b = static_cast<std::size_t>(pairs.neighbour[e]);
+        EXPECT_EQ(pairs.rz[e], p.z[a] - p.z[b]);  // the same subtraction, bitwise
+        EXPECT_NEAR(pairs.r[e], std::sqrt(pairs.rx[e] * pairs.rx[e] + pairs.ry[e] * pairs.ry[e] + pairs.rz[e] * pairs.rz[e]),
+                    4e-16 * pairs.r[e]);
+        const QuarticKernel k(pairs.h[e], 3);
+        const double scale = k.value(0.0);  // alpha_3 w(0), the largest |W|
+        EXPECT_NEAR(pairs.w[e], k.value(pairs.r[e]), 1e-14 * scale);
+        const double dwdr_over_r = k.derivative(pairs.r[e]) / pairs.r[e];
+        EXPECT_NEAR(pairs.gz[e], dwdr_over_r * pairs.rz[e], 1e-13 * scale / k.h());
+        EXPECT_NEAR(pairs.gx[e], dwdr_over_r * pairs.rx[e], 1e-13 * scale / k.h());
+      }
+    }
+    EXPECT_EQ(pairs.size(), total);
+    EXPECT_GT(total, 10 * p.size());  // not trivially empty: about 50 neighbours a particle inside
+  }
+}
+
+TEST(NeighbourPairs, KernelAndSetMustShareTheirDimension) {
+  ParticleSet p = jittered_block(false, false);
+  EXPECT_THROW(find_neighbour_pairs(p, QuarticKernel(0.12)), std::invalid_argument);   // 2-D kernel, 3-D set
+  EXPECT_EQ(find_neighbour_pairs(p, QuarticKernel(0.12, 3)).size(), find_neighbour_pairs(p, 1.2).size());
+  p.z.pop_back();  // a z for every particle, or none
+  EXPECT_THROW(find_neighbour_pairs(p, 1.2), std::invalid_argument);
 }
 
 TEST(NeighbourPairs, EmptyParticleSet) {

@@ -1,5 +1,8 @@
 // One neighbour search producing, for every particle a, the list of particles
-// b != a with r_ab < 2.5 h_ab, in CSR form, with r_ab, W_ab and grad_a W_ab.
+// b != a with r_ab < 2.5 h_ab, in CSR form, with r_ab, W_ab and grad_a W_ab,
+// in two dimensions or, for a set with z coordinates
+// (ParticleSet::dimension() = 3), in three: cubic cells, 27 searched, the
+// kernel's 3-D normalisation, and the z components rz, gz.
 // With a periodic x (ParticleSet::period_x > 0), x_ab is taken to the nearest
 // image, so every operator built from the pairs is periodic too.
 //
@@ -34,8 +37,10 @@ struct NeighbourPairs {
   std::vector<int> neighbour;   // b
   std::vector<double> r;        // |x_a - x_b|
   std::vector<double> rx, ry;   // x_a - x_b (the paper's x_ab)
+  std::vector<double> rz;       // 3-D only (else empty): z_a - z_b
   std::vector<double> w;        // W_ab
   std::vector<double> gx, gy;   // grad_a W_ab = dW/dr x_ab / r
+  std::vector<double> gz;       // 3-D only (else empty)
   std::vector<double> h;        // h_ab
 
   std::size_t rows() const { return offset.empty() ? 0 : offset.size() - 1; }

@@ -27,6 +27,10 @@ inline bool on_boundary(ParticleKind k) {
 
 struct ParticleSet {
   std::vector<double> x, y;          // position (m)
+  // The third coordinate (m) of a three-dimensional set; empty in 2-D, which
+  // is what every solver runs today (the neighbour search and the kernel take
+  // 3-D sets: issue 13's dimension-generic core, begun).
+  std::vector<double> z;
   std::vector<double> volume;        // V_a (m^2); mass m_a = rho V_a
   std::vector<ParticleKind> kind;
   std::vector<int> link;             // dummy: index of its boundary, inlet or outlet particle; else -1
@@ -45,6 +49,7 @@ struct ParticleSet {
   double x_origin = 0;               // periodic: positions lie in [x_origin, x_origin + period_x)
 
   std::size_t size() const { return x.size(); }
+  int dimension() const { return z.empty() ? 2 : 3; }
   bool uniform() const { return spacing.empty(); }
   double spacing_of(std::size_t a) const { return spacing.empty() ? dx : spacing[a]; }
   std::size_t count(ParticleKind k) const;
