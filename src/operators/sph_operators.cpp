@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "kernel/quartic_kernel.hpp"
 #include "operators/operator_pattern.hpp"
@@ -57,6 +60,9 @@ struct Coefficients {
   double off, diag;
 };
 
+// Pairs of a 3-D set carry z components (neighbours/neighbour_pairs.hpp).
+bool three_dimensional(const NeighbourPairs& pairs) { return pairs.gz.size() == pairs.size() && !pairs.gz.empty(); }
+
 }  // namespace
 
 VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs) {
@@ -66,14 +72,11 @@ VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPai
 VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPairs& pairs,
                                 const OperatorPattern& pattern) {
   const auto& V = particles.volume;
-  return {
-      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
-        return Coefficients{V[b] * pairs.gx[k], -V[b] * pairs.gx[k]};
-      }),
-      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
-        return Coefficients{V[b] * pairs.gy[k], -V[b] * pairs.gy[k]};
-      }),
+  const auto part = [&](const std::vector<double>& g) {
+    return assemble(particles, pairs, pattern,
+                    [&](std::size_t k, std::size_t b) { return Coefficients{V[b] * g[k], -V[b] * g[k]}; });
   };
+  return {part(pairs.gx), part(pairs.gy), three_dimensional(pairs) ? part(pairs.gz) : SparseMatrix()};
 }
 
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
@@ -83,14 +86,11 @@ VectorOperator build_symmetric_gradient(const ParticleSet& particles, const Neig
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs,
                                         const OperatorPattern& pattern) {
   const auto& V = particles.volume;
-  return {
-      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
-        return Coefficients{V[b] * pairs.gx[k], V[b] * pairs.gx[k]};
-      }),
-      assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t b) {
-        return Coefficients{V[b] * pairs.gy[k], V[b] * pairs.gy[k]};
-      }),
+  const auto part = [&](const std::vector<double>& g) {
+    return assemble(particles, pairs, pattern,
+                    [&](std::size_t k, std::size_t b) { return Coefficients{V[b] * g[k], V[b] * g[k]}; });
   };
+  return {part(pairs.gx), part(pairs.gy), three_dimensional(pairs) ? part(pairs.gz) : SparseMatrix()};
 }
 
 VectorOperator build_difference_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
@@ -167,13 +167,18 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern,
                              double eta_over_h, LaplacianCorrection correction) {
   const auto& V = particles.volume;
+  const bool three_d = three_dimensional(pairs);
+  if (three_d && (correction == LaplacianCorrection::consistent || correction == LaplacianCorrection::quadratic))
+    throw std::invalid_argument(std::string("build_laplacian: the \"") + to_string(correction) +
+                                "\" correction is two-dimensional so far; use \"none\" or \"normalised\" in 3-D");
   // c_ab, the coefficient of (phi_a - phi_b) in row a, pair by pair: first the
   // Morris one, x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0.
   std::vector<double> c(pairs.size());
   for (std::size_t a = 0; a < particles.size(); ++a)
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
       const double eta = eta_over_h * pairs.h[k];
-      const double xdotg = pairs.rx[k] * pairs.gx[k] + pairs.ry[k] * pairs.gy[k];
+      double xdotg = pairs.rx[k] * pairs.gx[k] + pairs.ry[k] * pairs.gy[k];
+      if (three_d) xdotg += pairs.rz[k] * pairs.gz[k];
       c[k] = 2.0 * V[static_cast<std::size_t>(pairs.neighbour[k])] * xdotg / (pairs.r[k] * pairs.r[k] + eta * eta);
     }
   std::vector<double> basis[3];  // quadratic: the row's three tensor parts, one row at a time
@@ -184,7 +189,8 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
       if (n == 0) continue;
       double* row = c.data() + begin;
       Moment inverse{};
-      const bool linear = correction != LaplacianCorrection::normalised && inverse_moment(particles, pairs, a, inverse);
+      const bool linear =
+          !three_d && correction != LaplacianCorrection::normalised && inverse_moment(particles, pairs, a, inverse);
       if (correction == LaplacianCorrection::quadratic && linear) {
         // c_ab -> c_ab e_ab^T B_a e_ab (e_ab = x_ab / r_ab), B_a symmetric:
         // c_ab (B_xx e_x^2 + 2 B_xy e_x e_y + B_yy e_y^2), each part made exact
@@ -223,11 +229,17 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
         // a near-singular tensor system: the consistent row below
       }
       if (linear) remove_first_moment(particles, pairs, a, inverse, row);
-      // normalised: (L |x - x_a|^2)_a = -sum_b c_ab r_ab^2 = 4
-      const SecondMoment s = second_moment(pairs, a, row);
-      const double moment = -(s.xx + s.yy);
+      // normalised: (L |x - x_a|^2)_a = -sum_b c_ab r_ab^2 = 2 d (4 in 2-D, 6 in 3-D)
+      double moment = 0;
+      if (three_d) {
+        for (std::size_t i = 0; i < n; ++i) moment -= row[i] * pairs.r[begin + i] * pairs.r[begin + i];
+      } else {
+        const SecondMoment s = second_moment(pairs, a, row);
+        moment = -(s.xx + s.yy);
+      }
+      const double target = three_d ? 6.0 : 4.0;
       if (moment > 0)
-        for (std::size_t i = 0; i < n; ++i) row[i] *= 4.0 / moment;
+        for (std::size_t i = 0; i < n; ++i) row[i] *= target / moment;
     }
   return assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t) { return Coefficients{-c[k], c[k]}; });
 }
@@ -235,14 +247,51 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
 void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pairs, double h_over_dx) {
   for (std::size_t a = 0; a < particles.size(); ++a) {
     if (!has_row(particles, pairs, a)) continue;
-    double number_density = QuarticKernel(smoothing_length(particles, a, h_over_dx)).value(0.0);  // W_aa
+    double number_density = QuarticKernel(smoothing_length(particles, a, h_over_dx), particles.dimension()).value(0.0);  // W_aa
     for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) number_density += pairs.w[k];
     particles.volume[a] = 1.0 / number_density;
   }
 }
 
+namespace {
+
+// The 3-D moment matrix of row a, M_ij = sum_b V_b (grad_a W_ab)_i (x_b - x_a)_j,
+// and its inverse; false where it is near-singular (|det| below 1e-3 of the
+// cube of its trace over 3, the 2-D test's measure in three dimensions).
+bool inverse_moment_3d(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a, Eigen::Matrix3d& inverse) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+    const double vb = particles.volume[static_cast<std::size_t>(pairs.neighbour[k])];
+    const Eigen::Vector3d g(pairs.gx[k], pairs.gy[k], pairs.gz[k]), x(pairs.rx[k], pairs.ry[k], pairs.rz[k]);
+    m -= vb * g * x.transpose();
+  }
+  const double det = m.determinant(), third = m.trace() / 3;
+  if (!(std::abs(det) > 1e-3 * std::abs(third * third * third))) return false;
+  inverse = m.inverse();
+  return true;
+}
+
+}  // namespace
+
 std::size_t correct_kernel_gradients(const ParticleSet& particles, NeighbourPairs& pairs) {
   std::size_t uncorrected = 0;
+  if (three_dimensional(pairs)) {
+    for (std::size_t a = 0; a < particles.size(); ++a) {
+      if (!has_row(particles, pairs, a)) continue;
+      Eigen::Matrix3d L;
+      if (!inverse_moment_3d(particles, pairs, a, L)) {
+        ++uncorrected;
+        continue;
+      }
+      for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+        const Eigen::Vector3d g = L * Eigen::Vector3d(pairs.gx[k], pairs.gy[k], pairs.gz[k]);
+        pairs.gx[k] = g.x();
+        pairs.gy[k] = g.y();
+        pairs.gz[k] = g.z();
+      }
+    }
+    return uncorrected;
+  }
   for (std::size_t a = 0; a < particles.size(); ++a) {
     if (!has_row(particles, pairs, a)) continue;
     Moment L;  // M^{-1}, M = sum_b V_b grad_a W_ab (x) (x_b - x_a)

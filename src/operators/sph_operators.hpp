@@ -3,6 +3,12 @@
 // boundary); dummy rows are empty. Density is constant, so m_b / rho_b = V_b.
 // All of them share one sparsity, the pairs' (operators/operator_pattern.hpp):
 // the overloads taking an OperatorPattern reuse it, the others compute it.
+//
+// Three dimensions (pairs of a set with z coordinates: rz, gz): D, G and L,
+// the kernel-sum volumes and the gradient correction take the third
+// component (a 3 x 3 moment matrix), and the "normalised" Laplacian scales
+// to L |x - x_a|^2 = 2 d = 6; the "consistent" and "quadratic" Laplacians
+// are 2-D only so far, and are refused for a 3-D set.
 #pragma once
 
 #include <utility>
@@ -37,6 +43,7 @@ class OperatorPattern;  // operators/operator_pattern.hpp: the sparsity every pa
 
 struct VectorOperator {
   SparseMatrix x, y;  // the x and y parts
+  SparseMatrix z;     // the z part of a 3-D set's operator (pairs with rz, gz); empty in 2-D
 };
 // The same, read in place.
 struct VectorOperatorView {

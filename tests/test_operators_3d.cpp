@@ -1,0 +1,157 @@
+// The SPH operators on three-dimensional particle sets (issue 13's first
+// operators): the divergence, the difference gradient and the Laplacian built
+// from 3-D pairs, on the interior of a cubic lattice and on a jittered block,
+// against linear and quadratic fields whose derivatives are known exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "neighbours/neighbour_pairs.hpp"
+#include "operators/sph_operators.hpp"
+
+namespace eisph {
+namespace {
+
+constexpr double h_over_dx = 1.2;
+
+// An n^3 block of fluid particles at spacing dx = 1/n, each jittered by up
+// to `jitter` dx in every coordinate (reproducibly), volume dx^3.
+ParticleSet block(int n, double jitter) {
+  ParticleSet p;
+  p.dx = 1.0 / n;
+  unsigned seed = 2026;
+  const auto shift = [&] {
+    seed = seed * 1103515245u + 12345u;
+    return jitter * p.dx * (2.0 * static_cast<double>((seed >> 8) & 0xffff) / 65536.0 - 1.0);
+  };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        p.add((i + 0.5) * p.dx + shift(), (j + 0.5) * p.dx + shift(), p.dx * p.dx * p.dx, ParticleKind::fluid);
+        p.z.push_back((k + 0.5) * p.dx + shift());
+      }
+  return p;
+}
+
+// Particles whose whole support lies inside the block (3.5 dx from every face).
+std::vector<std::size_t> interior(const ParticleSet& p) {
+  std::vector<std::size_t> rows;
+  const double margin = 3.5 * p.dx;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    if (std::min({p.x[a], p.y[a], p.z[a]}) > margin && std::max({p.x[a], p.y[a], p.z[a]}) < 1 - margin) rows.push_back(a);
+  return rows;
+}
+
+Eigen::VectorXd field(const ParticleSet& p, const std::function<double(double, double, double)>& f) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(p.size()));
+  for (std::size_t a = 0; a < p.size(); ++a) v[static_cast<Eigen::Index>(a)] = f(p.x[a], p.y[a], p.z[a]);
+  return v;
+}
+
+double worst(const Eigen::VectorXd& computed, double exact, const std::vector<std::size_t>& rows) {
+  double e = 0;
+  for (const std::size_t a : rows) e = std::max(e, std::abs(computed[static_cast<Eigen::Index>(a)] - exact));
+  return e;
+}
+
+TEST(Operators3d, PairsAndOperatorsHaveTheThirdComponent) {
+  const ParticleSet p = block(8, 0.0);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+  const VectorOperator D = build_divergence(p, pairs);
+  EXPECT_EQ(D.z.rows(), static_cast<Eigen::Index>(p.size()));
+  EXPECT_EQ(D.z.nonZeros(), D.x.nonZeros());
+  EXPECT_TRUE(same_pattern(D.z, D.x));
+  // Interior rows see the lattice points with 0 < i^2 + j^2 + k^2 < 9 (2.5 h =
+  // 3 dx): the shells of 1, 2, 3, 4, 5, 6 and 8 hold 6 + 12 + 8 + 6 + 24 + 24 +
+  // 12 = 92 (the 6 at exactly 3 dx are in or out by round-off: out here).
+  const std::size_t a = static_cast<std::size_t>((4 * 8 + 4) * 8 + 4);
+  EXPECT_EQ(pairs.offset[a + 1] - pairs.offset[a], 92u);
+}
+
+TEST(Operators3d, CorrectedDivergenceAndGradientAreExactOnLinearFields) {
+  // With the gradient correction (a 3 x 3 moment matrix a row) D and G are
+  // exact for linear fields on any distribution: round-off only, on terms of
+  // size |grad W| V |u| ~ 1e1 summed over about 92 pairs.
+  for (const double jitter : {0.0, 0.25}) {
+    const ParticleSet p = block(12, jitter);
+    NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+    EXPECT_EQ(correct_kernel_gradients(p, pairs), 0u) << "jitter " << jitter;
+    const VectorOperator D = build_divergence(p, pairs);
+    const auto rows = interior(p);
+    ASSERT_GT(rows.size(), 100u);
+    const Eigen::VectorXd u = field(p, [](double x, double, double z) { return 2 * x - z; });
+    const Eigen::VectorXd v = field(p, [](double x, double y, double) { return -y + 0.5 * x; });
+    const Eigen::VectorXd w = field(p, [](double, double y, double z) { return 3 * z + y + 1; });
+    EXPECT_LT(worst(D.x * u + D.y * v + D.z * w, 2 - 1 + 3, rows), 1e-11) << "jitter " << jitter;
+    // The difference gradient's matrices are the divergence's: G p of p = x - 2y + 4z.
+    const Eigen::VectorXd q = field(p, [](double x, double y, double z) { return x - 2 * y + 4 * z; });
+    EXPECT_LT(worst(D.x * q, 1, rows), 1e-11);
+    EXPECT_LT(worst(D.y * q, -2, rows), 1e-11);
+    EXPECT_LT(worst(D.z * q, 4, rows), 1e-11);
+  }
+}
+
+TEST(Operators3d, PlainDivergenceOnTheLatticeHasTheKernelsMomentError) {
+  // Without the correction, D u of a linear u is (A : M) with M the lattice's
+  // first moment, 1 + 4.26e-3 on the diagonal at h = 1.2 dx
+  // (tests/test_kernel.cpp): for div u = 4 the error is 4 x 4.26e-3 = 0.017
+  // (measured 0.0170). Bound 0.02; a z part missing from D would give 3.
+  const ParticleSet p = block(12, 0.0);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+  const VectorOperator D = build_divergence(p, pairs);
+  const auto rows = interior(p);
+  const Eigen::VectorXd u = field(p, [](double x, double, double) { return 2 * x; });
+  const Eigen::VectorXd v = field(p, [](double, double y, double) { return -y; });
+  const Eigen::VectorXd w = field(p, [](double, double, double z) { return 3 * z; });
+  const double error = worst(D.x * u + D.y * v + D.z * w, 4, rows);
+  std::printf("plain D error %.4e\n", error);
+  EXPECT_LT(error, 0.02);
+  EXPECT_GT(error, 0.01);  // the moment error is there: this is the plain operator
+}
+
+TEST(Operators3d, NormalisedLaplacianIsExactOnQuadraticsOnTheLattice) {
+  // On the cubic lattice's symmetric support the row's second moments are
+  // s I, and the normalisation L |x - x_a|^2 = 6 makes s = -2, so L is exact
+  // for every quadratic: lap(x^2 + 2 y^2 + 3 z^2 + xy - yz + x) = 12.
+  // Round-off only: terms of size |c| r^2 phi ~ 1e1 over 92 pairs.
+  const ParticleSet p = block(12, 0.0);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+  const SparseMatrix L = build_laplacian(p, pairs, 0.1, LaplacianCorrection::normalised);
+  const auto rows = interior(p);
+  const Eigen::VectorXd phi =
+      field(p, [](double x, double y, double z) { return x * x + 2 * y * y + 3 * z * z + x * y - y * z + x; });
+  EXPECT_LT(worst(L * phi, 12, rows), 1e-11);  // measured 7.3e-13
+  // The plain Morris L: its lattice bias, measured 2.75e-3 of lap phi at
+  // h = 1.2 dx (0.6 % in 2-D); bound 5.5e-3.
+  const SparseMatrix plain = build_laplacian(p, pairs, 0.1);
+  const double bias = worst(plain * phi, 12, rows) / 12;
+  std::printf("plain L bias %.4e, normalised error %.3e\n", bias, worst(L * phi, 12, rows));
+  EXPECT_LT(bias, 5.5e-3);
+  EXPECT_THROW(build_laplacian(p, pairs, 0.1, LaplacianCorrection::quadratic), std::invalid_argument);
+  EXPECT_THROW(build_laplacian(p, pairs, 0.1, LaplacianCorrection::consistent), std::invalid_argument);
+}
+
+TEST(Operators3d, KernelSumVolumesAreTheLatticeCellInTheInterior) {
+  // V_a = 1 / sum_b W_ab with the 3-D kernel: dx^3 to the lattice-sum error of
+  // the zeroth moment, 1.79e-5 at h = 1.2 dx (tests/test_kernel.cpp); bound 4e-5.
+  ParticleSet p = block(12, 0.0);
+  p.spacing.assign(p.size(), p.dx);  // a "non-uniform" set with equal spacings, as a mesh has
+  const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+  assign_kernel_sum_volumes(p, pairs, h_over_dx);
+  const double cell = p.dx * p.dx * p.dx;
+  double largest = 0;
+  for (const std::size_t a : interior(p)) {
+    EXPECT_NEAR(p.volume[a], cell, 4e-5 * cell) << "a = " << a;
+    largest = std::max(largest, std::abs(p.volume[a] / cell - 1));
+  }
+  std::printf("volume deviation %.3e\n", largest);
+}
+
+}  // namespace
+}  // namespace eisph
