@@ -133,8 +133,38 @@ TEST(Operators3d, NormalisedLaplacianIsExactOnQuadraticsOnTheLattice) {
   const double bias = worst(plain * phi, 12, rows) / 12;
   std::printf("plain L bias %.4e, normalised error %.3e\n", bias, worst(L * phi, 12, rows));
   EXPECT_LT(bias, 5.5e-3);
-  EXPECT_THROW(build_laplacian(p, pairs, 0.1, LaplacianCorrection::quadratic), std::invalid_argument);
-  EXPECT_THROW(build_laplacian(p, pairs, 0.1, LaplacianCorrection::consistent), std::invalid_argument);
+}
+
+TEST(Operators3d, CorrectedLaplaciansOnAJitteredBlock) {
+  // On a disordered set (every coordinate jittered by up to 0.25 dx):
+  // "consistent" vanishes on linear fields and gives L |x - x_a|^2 = 6 at
+  // every row (round-off); "quadratic" is exact for every quadratic, the
+  // cross terms too (round-off of the 6 x 6 solves: measured 8.6e-14 of
+  // lap phi, bound 1e-10); "normalised" is not (measured 1.6 of lap phi: the
+  // O(1) error of the uncorrected rows on a disordered set).
+  const ParticleSet p = block(12, 0.25);
+  const NeighbourPairs pairs = find_neighbour_pairs(p, h_over_dx);
+  const auto rows = interior(p);
+  const Eigen::VectorXd linear = field(p, [](double x, double y, double z) { return 1 + 2 * x - y + 0.5 * z; });
+  const Eigen::VectorXd phi =
+      field(p, [](double x, double y, double z) { return x * x + 2 * y * y + 3 * z * z + x * y - y * z + x; });
+  const SparseMatrix consistent = build_laplacian(p, pairs, 0.1, LaplacianCorrection::consistent);
+  EXPECT_LT(worst(consistent * linear, 0, rows), 1e-9);
+  for (std::size_t i = 0; i < rows.size(); i += 7) {  // L |x - x_a|^2 about the row's own particle, every 7th row
+    const std::size_t a = rows[i];
+    const Eigen::VectorXd r2 = field(p, [&](double x, double y, double z) {
+      return (x - p.x[a]) * (x - p.x[a]) + (y - p.y[a]) * (y - p.y[a]) + (z - p.z[a]) * (z - p.z[a]);
+    });
+    EXPECT_NEAR(consistent.row(static_cast<Eigen::Index>(a)).dot(r2), 6.0, 1e-10) << "a = " << a;
+  }
+  const SparseMatrix quadratic = build_laplacian(p, pairs, 0.1, LaplacianCorrection::quadratic);
+  const double quadratic_error = worst(quadratic * phi, 12, rows) / 12;
+  const double normalised_error = worst(build_laplacian(p, pairs, 0.1, LaplacianCorrection::normalised) * phi, 12, rows) / 12;
+  std::printf("jittered 3-D block: quadratic L error %.2e, normalised %.2e (of lap phi = 12)\n", quadratic_error,
+              normalised_error);
+  EXPECT_LT(quadratic_error, 1e-10);
+  EXPECT_GT(normalised_error, 0.1);
+  EXPECT_LT(worst(quadratic * linear, 0, rows), 1e-9);
 }
 
 TEST(Operators3d, KernelSumVolumesAreTheLatticeCellInTheInterior) {

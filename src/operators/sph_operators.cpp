@@ -159,6 +159,100 @@ SecondMoment second_moment(const NeighbourPairs& pairs, std::size_t a, const dou
 
 }  // namespace
 
+namespace {
+
+// The 3-D moment matrix of row a, M_ij = sum_b V_b (grad_a W_ab)_i (x_b - x_a)_j,
+// and its inverse; false where it is near-singular (|det| below 1e-3 of the
+// cube of its trace over 3, the 2-D test's measure in three dimensions).
+bool inverse_moment_3d(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a, Eigen::Matrix3d& inverse) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+    const double vb = particles.volume[static_cast<std::size_t>(pairs.neighbour[k])];
+    const Eigen::Vector3d g(pairs.gx[k], pairs.gy[k], pairs.gz[k]), x(pairs.rx[k], pairs.ry[k], pairs.rz[k]);
+    m -= vb * g * x.transpose();
+  }
+  const double det = m.determinant(), third = m.trace() / 3;
+  if (!(std::abs(det) > 1e-3 * std::abs(third * third * third))) return false;
+  inverse = m.inverse();
+  return true;
+}
+
+Eigen::Vector3d separation(const NeighbourPairs& pairs, std::size_t k) { return {pairs.rx[k], pairs.ry[k], pairs.rz[k]}; }
+
+// c_k -> c_k + V_b lambda . M^-1 grad_a W_ab, lambda = sum_b c_k x_ab (3-D remove_first_moment).
+void remove_first_moment_3d(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a,
+                            const Eigen::Matrix3d& inverse, double* c) {
+  const std::size_t begin = pairs.offset[a], end = pairs.offset[a + 1];
+  Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+  for (std::size_t k = begin; k < end; ++k) lambda += c[k - begin] * separation(pairs, k);
+  const Eigen::Vector3d mu = inverse.transpose() * lambda;  // lambda . M^-1 g = (M^-T lambda) . g
+  for (std::size_t k = begin; k < end; ++k) {
+    const double vb = particles.volume[static_cast<std::size_t>(pairs.neighbour[k])];
+    c[k - begin] += vb * (mu.x() * pairs.gx[k] + mu.y() * pairs.gy[k] + mu.z() * pairs.gz[k]);
+  }
+}
+
+// The six second moments (xx, yy, zz, xy, xz, yz) of sum_b c_ab x_ab x_ab^T.
+Eigen::Matrix<double, 6, 1> second_moments_3d(const NeighbourPairs& pairs, std::size_t a, const double* c) {
+  Eigen::Matrix<double, 6, 1> s = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
+    const double ck = c[k - pairs.offset[a]];
+    const Eigen::Vector3d x = separation(pairs, k);
+    s += ck * (Eigen::Matrix<double, 6, 1>() << x.x() * x.x(), x.y() * x.y(), x.z() * x.z(), x.x() * x.y(),
+               x.x() * x.z(), x.y() * x.z())
+                  .finished();
+  }
+  return s;
+}
+
+// A 3-D row of L corrected as the header says for 2-D: consistent, the first
+// moment removed with the 3 x 3 M^-1, then normalised to L |x - x_a|^2 = 6;
+// quadratic, c_ab -> c_ab e_ab^T B_a e_ab with the six parts of the
+// symmetric B_a each made exact for linear fields, and B_a from
+// L x^2 = L y^2 = L z^2 = 2, L xy = L xz = L yz = 0 (a 6 x 6 system; a
+// near-singular one falls back to consistent); normalised alone the scaling.
+void correct_row_3d(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a,
+                    LaplacianCorrection correction, double* row, std::vector<double> (&basis)[6]) {
+  const std::size_t begin = pairs.offset[a], n = pairs.offset[a + 1] - begin;
+  Eigen::Matrix3d inverse;
+  const bool linear = correction != LaplacianCorrection::normalised && inverse_moment_3d(particles, pairs, a, inverse);
+  if (correction == LaplacianCorrection::quadratic && linear) {
+    Eigen::Matrix<double, 6, 6> m;
+    for (int j = 0; j < 6; ++j) {
+      basis[j].resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d e = separation(pairs, begin + i) / pairs.r[begin + i];
+        const double part = j == 0 ? e.x() * e.x() : j == 1 ? e.y() * e.y() : j == 2 ? e.z() * e.z()
+                          : j == 3 ? 2 * e.x() * e.y() : j == 4 ? 2 * e.x() * e.z() : 2 * e.y() * e.z();
+        basis[j][i] = row[i] * part;
+      }
+      remove_first_moment_3d(particles, pairs, a, inverse, basis[j].data());
+      m.col(j) = second_moments_3d(pairs, a, basis[j].data());
+    }
+    Eigen::Matrix<double, 6, 1> rhs;
+    rhs << -2, -2, -2, 0, 0, 0;
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(m);
+    const double size = m.cwiseAbs().maxCoeff();
+    if (lu.rank() == 6 && std::abs(lu.determinant()) > 1e-12 * std::pow(size, 6)) {
+      const Eigen::Matrix<double, 6, 1> beta = lu.solve(rhs);
+      for (std::size_t i = 0; i < n; ++i) {
+        double value = 0;
+        for (int j = 0; j < 6; ++j) value += beta[j] * basis[j][i];
+        row[i] = value;
+      }
+      return;
+    }
+    // a near-singular tensor system: the consistent row below
+  }
+  if (linear) remove_first_moment_3d(particles, pairs, a, inverse, row);
+  double moment = 0;  // -sum_b c_ab r_ab^2
+  for (std::size_t i = 0; i < n; ++i) moment -= row[i] * pairs.r[begin + i] * pairs.r[begin + i];
+  if (moment > 0)
+    for (std::size_t i = 0; i < n; ++i) row[i] *= 6.0 / moment;
+}
+
+}  // namespace
+
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, double eta_over_h,
                              LaplacianCorrection correction) {
   return build_laplacian(particles, pairs, OperatorPattern(particles, pairs), eta_over_h, correction);
@@ -168,9 +262,6 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
                              double eta_over_h, LaplacianCorrection correction) {
   const auto& V = particles.volume;
   const bool three_d = three_dimensional(pairs);
-  if (three_d && (correction == LaplacianCorrection::consistent || correction == LaplacianCorrection::quadratic))
-    throw std::invalid_argument(std::string("build_laplacian: the \"") + to_string(correction) +
-                                "\" correction is two-dimensional so far; use \"none\" or \"normalised\" in 3-D");
   // c_ab, the coefficient of (phi_a - phi_b) in row a, pair by pair: first the
   // Morris one, x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0.
   std::vector<double> c(pairs.size());
@@ -182,15 +273,19 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
       c[k] = 2.0 * V[static_cast<std::size_t>(pairs.neighbour[k])] * xdotg / (pairs.r[k] * pairs.r[k] + eta * eta);
     }
   std::vector<double> basis[3];  // quadratic: the row's three tensor parts, one row at a time
+  std::vector<double> basis_3d[6];
   if (correction != LaplacianCorrection::none)
     for (std::size_t a = 0; a < particles.size(); ++a) {
       if (!has_row(particles, pairs, a)) continue;
       const std::size_t begin = pairs.offset[a], n = pairs.offset[a + 1] - begin;
       if (n == 0) continue;
       double* row = c.data() + begin;
+      if (three_d) {
+        correct_row_3d(particles, pairs, a, correction, row, basis_3d);
+        continue;
+      }
       Moment inverse{};
-      const bool linear =
-          !three_d && correction != LaplacianCorrection::normalised && inverse_moment(particles, pairs, a, inverse);
+      const bool linear = correction != LaplacianCorrection::normalised && inverse_moment(particles, pairs, a, inverse);
       if (correction == LaplacianCorrection::quadratic && linear) {
         // c_ab -> c_ab e_ab^T B_a e_ab (e_ab = x_ab / r_ab), B_a symmetric:
         // c_ab (B_xx e_x^2 + 2 B_xy e_x e_y + B_yy e_y^2), each part made exact
@@ -229,17 +324,11 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
         // a near-singular tensor system: the consistent row below
       }
       if (linear) remove_first_moment(particles, pairs, a, inverse, row);
-      // normalised: (L |x - x_a|^2)_a = -sum_b c_ab r_ab^2 = 2 d (4 in 2-D, 6 in 3-D)
-      double moment = 0;
-      if (three_d) {
-        for (std::size_t i = 0; i < n; ++i) moment -= row[i] * pairs.r[begin + i] * pairs.r[begin + i];
-      } else {
-        const SecondMoment s = second_moment(pairs, a, row);
-        moment = -(s.xx + s.yy);
-      }
-      const double target = three_d ? 6.0 : 4.0;
+      // normalised: (L |x - x_a|^2)_a = -sum_b c_ab r_ab^2 = 4
+      const SecondMoment s = second_moment(pairs, a, row);
+      const double moment = -(s.xx + s.yy);
       if (moment > 0)
-        for (std::size_t i = 0; i < n; ++i) row[i] *= target / moment;
+        for (std::size_t i = 0; i < n; ++i) row[i] *= 4.0 / moment;
     }
   return assemble(particles, pairs, pattern, [&](std::size_t k, std::size_t) { return Coefficients{-c[k], c[k]}; });
 }
@@ -252,26 +341,6 @@ void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pai
     particles.volume[a] = 1.0 / number_density;
   }
 }
-
-namespace {
-
-// The 3-D moment matrix of row a, M_ij = sum_b V_b (grad_a W_ab)_i (x_b - x_a)_j,
-// and its inverse; false where it is near-singular (|det| below 1e-3 of the
-// cube of its trace over 3, the 2-D test's measure in three dimensions).
-bool inverse_moment_3d(const ParticleSet& particles, const NeighbourPairs& pairs, std::size_t a, Eigen::Matrix3d& inverse) {
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (std::size_t k = pairs.offset[a]; k < pairs.offset[a + 1]; ++k) {
-    const double vb = particles.volume[static_cast<std::size_t>(pairs.neighbour[k])];
-    const Eigen::Vector3d g(pairs.gx[k], pairs.gy[k], pairs.gz[k]), x(pairs.rx[k], pairs.ry[k], pairs.rz[k]);
-    m -= vb * g * x.transpose();
-  }
-  const double det = m.determinant(), third = m.trace() / 3;
-  if (!(std::abs(det) > 1e-3 * std::abs(third * third * third))) return false;
-  inverse = m.inverse();
-  return true;
-}
-
-}  // namespace
 
 std::size_t correct_kernel_gradients(const ParticleSet& particles, NeighbourPairs& pairs) {
   std::size_t uncorrected = 0;

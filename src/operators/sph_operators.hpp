@@ -6,9 +6,9 @@
 //
 // Three dimensions (pairs of a set with z coordinates: rz, gz): D, G and L,
 // the kernel-sum volumes and the gradient correction take the third
-// component (a 3 x 3 moment matrix), and the "normalised" Laplacian scales
-// to L |x - x_a|^2 = 2 d = 6; the "consistent" and "quadratic" Laplacians
-// are 2-D only so far, and are refused for a 3-D set.
+// component (a 3 x 3 moment matrix); the Laplacian's corrections are those
+// below with L |x - x_a|^2 = 2 d = 6, the 3 x 3 M, and for "quadratic" the
+// six parts of a symmetric B_a (a 6 x 6 system a row).
 #pragma once
 
 #include <utility>
