@@ -35,6 +35,14 @@ int ParticleSet::add(double px, double py, double pvolume, ParticleKind pkind) {
   return static_cast<int>(x.size() - 1);
 }
 
+int ParticleSet::add(double px, double py, double pz, double pvolume, ParticleKind pkind) {
+  const int a = add(px, py, pvolume, pkind);
+  z.push_back(pz);
+  normal_z.push_back(0.0);
+  prescribed_w.push_back(0.0);
+  return a;
+}
+
 int ParticleSet::group_index(const std::string& name) {
   const auto it = std::find(group_names.begin(), group_names.end(), name);
   if (it != group_names.end()) return static_cast<int>(it - group_names.begin());

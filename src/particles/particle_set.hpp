@@ -28,9 +28,11 @@ inline bool on_boundary(ParticleKind k) {
 struct ParticleSet {
   std::vector<double> x, y;          // position (m)
   // The third coordinate (m) of a three-dimensional set; empty in 2-D, which
-  // is what every solver runs today (the neighbour search and the kernel take
-  // 3-D sets: issue 13's dimension-generic core, begun).
-  std::vector<double> z;
+  // is what every solver runs today (the neighbour search, the kernel and the
+  // operators' builders take 3-D sets: issue 13's dimension-generic core,
+  // begun). With it, a 3-D set has normal_z and prescribed_w (else empty too),
+  // volumes in m^3 and ds as the wall area a particle stands for (m^2).
+  std::vector<double> z, normal_z, prescribed_w;
   std::vector<double> volume;        // V_a (m^2); mass m_a = rho V_a
   std::vector<ParticleKind> kind;
   std::vector<int> link;             // dummy: index of its boundary, inlet or outlet particle; else -1
@@ -54,6 +56,8 @@ struct ParticleSet {
   double spacing_of(std::size_t a) const { return spacing.empty() ? dx : spacing[a]; }
   std::size_t count(ParticleKind k) const;
   int add(double px, double py, double pvolume, ParticleKind pkind);
+  // A particle of a 3-D set: add() and its z, normal_z = 0, prescribed_w = 0.
+  int add(double px, double py, double pz, double pvolume, ParticleKind pkind);
   // The index of a group name, added if new.
   int group_index(const std::string& name);
 
