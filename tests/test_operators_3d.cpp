@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 
 #include "neighbours/neighbour_pairs.hpp"
+#include "geometry/box.hpp"
+#include "operators/operator_set.hpp"
 #include "operators/sph_operators.hpp"
 
 namespace eisph {
@@ -165,6 +167,49 @@ TEST(Operators3d, CorrectedLaplaciansOnAJitteredBlock) {
   EXPECT_LT(quadratic_error, 1e-10);
   EXPECT_GT(normalised_error, 0.1);
   EXPECT_LT(worst(quadratic * linear, 0, rows), 1e-9);
+}
+
+// The solver's operator set (operators/operator_set.hpp) on the lid-driven
+// cube's particles: built a block of rows at a time it equals the whole
+// build bit for bit, the z parts included, and its views read D's values; on
+// the cube's interior rows D of a linear velocity field is its divergence to
+// the kernel's lattice moment error (0.017 on 4, above).
+TEST(Operators3d, TheOperatorSetOfTheCube) {
+  BoxGeometry g;
+  g.n = 8;
+  ParticleSet whole_set = make_lid_driven_cube(g), block_set = make_lid_driven_cube(g);
+  OperatorOptions options;  // h = 1.2 dx, the plain operators
+  const SphOperators whole = build_sph_operators(whole_set, options, PressureGradient::difference);
+  const SphOperators blocks = build_sph_operators_in_blocks(block_set, options, PressureGradient::difference,
+                                                            VolumeRule::kernel_sum_if_non_uniform, {}, 37);
+  ASSERT_EQ(whole.divergence_z.size(), static_cast<std::size_t>(whole.laplacian.nonZeros()));
+  EXPECT_EQ(blocks.divergence_z, whole.divergence_z);
+  EXPECT_EQ(blocks.divergence_x, whole.divergence_x);
+  EXPECT_TRUE(same_pattern(blocks.laplacian, whole.laplacian));
+  const VectorOperatorView D = whole.divergence();
+  EXPECT_EQ(D.z.nonZeros(), whole.laplacian.nonZeros());
+  EXPECT_EQ(whole.gradient().z.valuePtr(), D.z.valuePtr());  // the difference G is D's values
+  const ParticleSet& p = whole_set;
+  const Eigen::VectorXd u = field(p, [](double x, double, double) { return 2 * x; });
+  const Eigen::VectorXd v = field(p, [](double, double y, double) { return -y; });
+  const Eigen::VectorXd w = field(p, [](double, double, double z) { return 3 * z; });
+  const Eigen::VectorXd div = D.x * u + D.y * v + D.z * w;
+  std::size_t rows = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    if (p.kind[a] == ParticleKind::fluid) {
+      EXPECT_NEAR(div[static_cast<Eigen::Index>(a)], 4.0, 0.02) << "a = " << a;
+      ++rows;
+    }
+  EXPECT_EQ(rows, 343u);  // (n - 1)^3
+  // A 2-D set's operators and views have an empty z part.
+  ParticleSet plane;
+  plane.dx = 0.25;
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) plane.add(i * 0.25, j * 0.25, 0.0625, ParticleKind::fluid);
+  const VectorOperator plane_D = build_divergence(plane, find_neighbour_pairs(plane, 1.2));
+  EXPECT_EQ(plane_D.x.rows(), 25);
+  EXPECT_EQ(plane_D.z.rows(), 0);
+  EXPECT_EQ(VectorOperatorView(plane_D).z.rows(), 0);
 }
 
 TEST(Operators3d, KernelSumVolumesAreTheLatticeCellInTheInterior) {

@@ -65,9 +65,12 @@ SphOperators build_sph_operators(ParticleSet& particles, const OperatorOptions& 
   ops.laplacian = std::move(built.laplacian);
   ops.divergence_x = values_in_pattern(built.divergence.x, ops.laplacian);
   ops.divergence_y = values_in_pattern(built.divergence.y, ops.laplacian);
+  const bool three_d = particles.dimension() == 3;
+  if (three_d) ops.divergence_z = values_in_pattern(built.divergence.z, ops.laplacian);
   if (gradient_form == PressureGradient::symmetric) {
     ops.symmetric_gradient_x = values_in_pattern(built.symmetric_gradient.x, ops.laplacian);
     ops.symmetric_gradient_y = values_in_pattern(built.symmetric_gradient.y, ops.laplacian);
+    if (three_d) ops.symmetric_gradient_z = values_in_pattern(built.symmetric_gradient.z, ops.laplacian);
   }
   return ops;
 }
@@ -130,10 +133,13 @@ SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const Operato
   const auto values = static_cast<std::size_t>(ops.laplacian.nonZeros());
   ops.divergence_x.resize(values);
   ops.divergence_y.resize(values);
+  const bool three_d = particles.dimension() == 3;
+  if (three_d) ops.divergence_z.resize(values);
   const bool symmetric = gradient_form == PressureGradient::symmetric;
   if (symmetric) {
     ops.symmetric_gradient_x.resize(values);
     ops.symmetric_gradient_y.resize(values);
+    if (three_d) ops.symmetric_gradient_z.resize(values);
   }
   SparseMatrix& L = ops.laplacian;
   std::size_t pairs = 0, uncorrected = 0;
@@ -145,9 +151,11 @@ SphOperators build_sph_operators_in_blocks(ParticleSet& particles, const Operato
     copy_rows(built.laplacian, b0, b1, L, L.valuePtr());
     copy_rows(built.divergence.x, b0, b1, L, ops.divergence_x.data());
     copy_rows(built.divergence.y, b0, b1, L, ops.divergence_y.data());
+    if (three_d) copy_rows(built.divergence.z, b0, b1, L, ops.divergence_z.data());
     if (symmetric) {
       copy_rows(built.symmetric_gradient.x, b0, b1, L, ops.symmetric_gradient_x.data());
       copy_rows(built.symmetric_gradient.y, b0, b1, L, ops.symmetric_gradient_y.data());
+      if (three_d) copy_rows(built.symmetric_gradient.z, b0, b1, L, ops.symmetric_gradient_z.data());
     }
   });
   ops.pair_count = static_cast<std::size_t>(rows.sum(static_cast<double>(pairs)));

@@ -42,7 +42,9 @@ struct SphOperators {
   std::size_t pair_count = 0;     // the pairs' number (of every rank), kept by release_pairs
   SparseMatrix laplacian;         // L, and the pattern
   std::vector<double> divergence_x, divergence_y;  // D's values, entry for entry of L's
+  std::vector<double> divergence_z;                // a 3-D set's (else empty)
   std::vector<double> symmetric_gradient_x, symmetric_gradient_y;  // the paper's eq. 16 when asked for; empty otherwise
+  std::vector<double> symmetric_gradient_z;                        // and a 3-D set's
   std::size_t uncorrected_rows = 0;  // gradient correction: rows left as they were (near-singular moments), every rank's
 
   SphOperators() = default;
@@ -52,11 +54,14 @@ struct SphOperators {
   SphOperators& operator=(const SphOperators&) = delete;
 
   // D
-  VectorOperatorView divergence() const { return {in_pattern(divergence_x), in_pattern(divergence_y)}; }
+  VectorOperatorView divergence() const {
+    return {in_pattern(divergence_x), in_pattern(divergence_y), z_part(divergence_z)};
+  }
   // G: the difference form is D's own values, not a copy of them.
   VectorOperatorView gradient() const {
     return symmetric_gradient_x.empty() ? divergence()
-                                        : VectorOperatorView{in_pattern(symmetric_gradient_x), in_pattern(symmetric_gradient_y)};
+                                        : VectorOperatorView{in_pattern(symmetric_gradient_x), in_pattern(symmetric_gradient_y),
+                                                             z_part(symmetric_gradient_z)};
   }
   // Frees the pairs (60 bytes each, 25 a particle on a lattice): a solver
   // whose particles never move needs only the matrices once they are built.
@@ -66,6 +71,9 @@ struct SphOperators {
   Eigen::Map<const SparseMatrix> in_pattern(const std::vector<double>& values) const {
     return {laplacian.rows(), laplacian.cols(), laplacian.nonZeros(), laplacian.outerIndexPtr(),
             laplacian.innerIndexPtr(), values.data()};
+  }
+  SparseView z_part(const std::vector<double>& values) const {
+    return values.empty() ? SparseView(no_operator()) : SparseView(in_pattern(values));
   }
 };
 

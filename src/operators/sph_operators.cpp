@@ -21,6 +21,11 @@ bool same_pattern(const SparseView& a, const SparseView& b) {
          std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
 }
 
+const SparseMatrix& no_operator() {
+  static const SparseMatrix none;
+  return none;
+}
+
 SparseMatrix compressed_matrix(Eigen::Index rows, Eigen::Index cols, const std::vector<int>& outer,
                                const std::vector<int>& inner, const std::vector<double>& values) {
   if (outer.size() != static_cast<std::size_t>(rows) + 1 || values.size() != inner.size() ||
@@ -60,8 +65,13 @@ struct Coefficients {
   double off, diag;
 };
 
-// Pairs of a 3-D set carry z components (neighbours/neighbour_pairs.hpp).
-bool three_dimensional(const NeighbourPairs& pairs) { return pairs.gz.size() == pairs.size() && !pairs.gz.empty(); }
+// A 3-D set's pairs carry z components (neighbours/neighbour_pairs.hpp).
+bool three_dimensional(const ParticleSet& particles, const NeighbourPairs& pairs) {
+  if (particles.dimension() != 3) return false;
+  if (pairs.rz.size() != pairs.size() || pairs.gz.size() != pairs.size())
+    throw std::invalid_argument("SPH operators: the pairs of a 3-D particle set have no z components");
+  return true;
+}
 
 }  // namespace
 
@@ -76,7 +86,7 @@ VectorOperator build_divergence(const ParticleSet& particles, const NeighbourPai
     return assemble(particles, pairs, pattern,
                     [&](std::size_t k, std::size_t b) { return Coefficients{V[b] * g[k], -V[b] * g[k]}; });
   };
-  return {part(pairs.gx), part(pairs.gy), three_dimensional(pairs) ? part(pairs.gz) : SparseMatrix()};
+  return {part(pairs.gx), part(pairs.gy), three_dimensional(particles, pairs) ? part(pairs.gz) : SparseMatrix()};
 }
 
 VectorOperator build_symmetric_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
@@ -90,7 +100,7 @@ VectorOperator build_symmetric_gradient(const ParticleSet& particles, const Neig
     return assemble(particles, pairs, pattern,
                     [&](std::size_t k, std::size_t b) { return Coefficients{V[b] * g[k], V[b] * g[k]}; });
   };
-  return {part(pairs.gx), part(pairs.gy), three_dimensional(pairs) ? part(pairs.gz) : SparseMatrix()};
+  return {part(pairs.gx), part(pairs.gy), three_dimensional(particles, pairs) ? part(pairs.gz) : SparseMatrix()};
 }
 
 VectorOperator build_difference_gradient(const ParticleSet& particles, const NeighbourPairs& pairs) {
@@ -261,7 +271,7 @@ SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs&
 SparseMatrix build_laplacian(const ParticleSet& particles, const NeighbourPairs& pairs, const OperatorPattern& pattern,
                              double eta_over_h, LaplacianCorrection correction) {
   const auto& V = particles.volume;
-  const bool three_d = three_dimensional(pairs);
+  const bool three_d = three_dimensional(particles, pairs);
   // c_ab, the coefficient of (phi_a - phi_b) in row a, pair by pair: first the
   // Morris one, x_ab . grad_a W_ab = r dW/dr, so c = 2 V_b x_ab.grad W / (r^2 + eta^2) <= 0.
   std::vector<double> c(pairs.size());
@@ -344,7 +354,7 @@ void assign_kernel_sum_volumes(ParticleSet& particles, const NeighbourPairs& pai
 
 std::size_t correct_kernel_gradients(const ParticleSet& particles, NeighbourPairs& pairs) {
   std::size_t uncorrected = 0;
-  if (three_dimensional(pairs)) {
+  if (three_dimensional(particles, pairs)) {
     for (std::size_t a = 0; a < particles.size(); ++a) {
       if (!has_row(particles, pairs, a)) continue;
       Eigen::Matrix3d L;

@@ -45,11 +45,14 @@ struct VectorOperator {
   SparseMatrix x, y;  // the x and y parts
   SparseMatrix z;     // the z part of a 3-D set's operator (pairs with rz, gz); empty in 2-D
 };
+// A 0 x 0 matrix: the z part of a 2-D operator's view.
+const SparseMatrix& no_operator();
 // The same, read in place.
 struct VectorOperatorView {
-  SparseView x, y;
-  VectorOperatorView(SparseView x_part, SparseView y_part) : x(std::move(x_part)), y(std::move(y_part)) {}
-  VectorOperatorView(const VectorOperator& op) : x(op.x), y(op.y) {}  // NOLINT: a view of it
+  SparseView x, y, z;  // z: a 0 x 0 matrix in 2-D
+  VectorOperatorView(SparseView x_part, SparseView y_part, SparseView z_part = no_operator())
+      : x(std::move(x_part)), y(std::move(y_part)), z(std::move(z_part)) {}
+  VectorOperatorView(const VectorOperator& op) : x(op.x), y(op.y), z(op.z) {}  // NOLINT: a view of it
 };
 
 // Divergence, eq. 17:  (div u)_a = -1/rho_a sum_b m_b u_ab . grad_a W_ab
