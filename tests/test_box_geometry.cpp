@@ -20,7 +20,7 @@ long cube(long m) { return m * m * m; }
 
 TEST(LidDrivenCube, CountsOfEachKind) {
   for (const int n : {4, 9}) {
-    BoxGeometry g;
+    CavityGeometry g;
     g.n = n;
     const ParticleSet p = make_lid_driven_cube(g);
     ASSERT_EQ(p.dimension(), 3);
@@ -35,11 +35,11 @@ TEST(LidDrivenCube, CountsOfEachKind) {
 }
 
 TEST(LidDrivenCube, WallsOwnTheirNodesAndTheLidsEdgesAreAtRest) {
-  BoxGeometry g;
+  CavityGeometry g;
   g.n = 6;
   g.lid_velocity = 2.0;
   for (const bool edges_move : {false, true}) {
-    g.edges_move_with_lid = edges_move;
+    g.corners_move_with_lid = edges_move;
     const ParticleSet p = make_lid_driven_cube(g);
     const double L = g.length, tol = 1e-12;
     std::size_t moving = 0;
@@ -68,7 +68,7 @@ TEST(LidDrivenCube, WallsOwnTheirNodesAndTheLidsEdgesAreAtRest) {
 }
 
 TEST(LidDrivenCube, DummiesLinkToTheWallNodeTheyWereExtrudedFrom) {
-  BoxGeometry g;
+  CavityGeometry g;
   g.n = 5;
   const ParticleSet p = make_lid_driven_cube(g);
   const double L = g.length;
@@ -93,7 +93,7 @@ TEST(LidDrivenCube, EveryRowHasTheWholeLatticeStencil) {
   // 0 < i^2 + j^2 + k^2 < 9 (tests/test_operators_3d.cpp). With 4 dummy layers
   // every fluid and wall particle, edges and corners too, sees all 92: a hole
   // in the layers, or an unfilled edge or corner, would show as fewer.
-  BoxGeometry g;
+  CavityGeometry g;
   g.n = 6;
   const ParticleSet p = make_lid_driven_cube(g);
   const NeighbourPairs pairs = find_neighbour_pairs(p, 1.2);
@@ -122,7 +122,7 @@ TEST(LidDrivenCube, EveryRowHasTheWholeLatticeStencil) {
 }
 
 TEST(LidDrivenCube, BadSizesAreRefused) {
-  BoxGeometry g;
+  CavityGeometry g;
   g.n = 1;
   EXPECT_THROW(make_lid_driven_cube(g), std::invalid_argument);
   g.n = 8;

@@ -175,7 +175,7 @@ TEST(Operators3d, CorrectedLaplaciansOnAJitteredBlock) {
 // the cube's interior rows D of a linear velocity field is its divergence to
 // the kernel's lattice moment error (0.017 on 4, above).
 TEST(Operators3d, TheOperatorSetOfTheCube) {
-  BoxGeometry g;
+  CavityGeometry g;
   g.n = 8;
   ParticleSet whole_set = make_lid_driven_cube(g), block_set = make_lid_driven_cube(g);
   OperatorOptions options;  // h = 1.2 dx, the plain operators

@@ -24,7 +24,7 @@ constexpr std::array<Wall, 6> walls = {{{"x_min", 0, false},
 
 }  // namespace
 
-ParticleSet make_lid_driven_cube(const BoxGeometry& g) {
+ParticleSet make_lid_driven_cube(const CavityGeometry& g) {
   if (!(g.length > 0) || g.n < 2 || g.dummy_layers < 1)
     throw std::invalid_argument("lid-driven cube: the side must be > 0, n >= 2 and dummy_layers >= 1 (n = " +
                                 std::to_string(g.n) + ", dummy_layers = " + std::to_string(g.dummy_layers) + ")");
@@ -34,10 +34,10 @@ ParticleSet make_lid_driven_cube(const BoxGeometry& g) {
   const double dx = p.dx, volume = dx * dx * dx;
   for (const Wall& w : walls) p.group_index(w.name);
   // The wall a node on the boundary belongs to (-1 inside): the first that holds it,
-  // except that the lid takes its edges with edges_move_with_lid.
+  // except that the lid takes its edges with corners_move_with_lid.
   const auto owner = [&](const std::array<int, 3>& node) {
     const auto on = [&](const Wall& w) { return node[static_cast<std::size_t>(w.axis)] == (w.at_max ? n : 0); };
-    if (g.edges_move_with_lid && on(walls[5])) return 5;
+    if (g.corners_move_with_lid && on(walls[5])) return 5;
     for (std::size_t w = 0; w < walls.size(); ++w)
       if (on(walls[w])) return static_cast<int>(w);
     return -1;

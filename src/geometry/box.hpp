@@ -11,23 +11,18 @@
 // A node on two or three faces (an edge or a corner) belongs to one wall, in
 // the order x walls, y walls, bottom, lid: its normal and velocity are that
 // wall's, so the lid's edges are at rest with the side walls, as the 2-D
-// cavity's lid corners are (geometry/cavity.hpp); with edges_move_with_lid
-// the lid owns its four edges. Volumes dx^3; ds, the wall area a wall
-// particle stands for, dx^2.
+// cavity's lid corners are (geometry/cavity.hpp); with
+// corners_move_with_lid the lid owns its four edges. Volumes dx^3; ds, the
+// wall area a wall particle stands for, dx^2. The cube is described by the
+// 2-D cavity's parameters (side, N, lid speed, dummy layers, who owns the
+// lid's corners or edges).
 #pragma once
 
+#include "geometry/cavity.hpp"
 #include "particles/particle_set.hpp"
 
 namespace eisph {
 
-struct BoxGeometry {
-  double length = 1.0;
-  int n = 16;
-  double lid_velocity = 1.0;
-  int dummy_layers = 4;
-  bool edges_move_with_lid = false;
-};
-
-ParticleSet make_lid_driven_cube(const BoxGeometry& geometry);
+ParticleSet make_lid_driven_cube(const CavityGeometry& geometry);
 
 }  // namespace eisph
