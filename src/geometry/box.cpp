@@ -21,6 +21,7 @@ constexpr std::array<Wall, 6> walls = {{{"x_min", 0, false},
                                         {"y_max", 1, true},
                                         {"bottom", 2, false},
                                         {"lid", 2, true}}};
+constexpr int lid = 5;  // walls[lid]; each wall's index is also its group (group_index in this order)
 
 }  // namespace
 
@@ -37,7 +38,7 @@ ParticleSet make_lid_driven_cube(const CavityGeometry& g) {
   // except that the lid takes its edges with corners_move_with_lid.
   const auto owner = [&](const std::array<int, 3>& node) {
     const auto on = [&](const Wall& w) { return node[static_cast<std::size_t>(w.axis)] == (w.at_max ? n : 0); };
-    if (g.corners_move_with_lid && on(walls[5])) return 5;
+    if (g.corners_move_with_lid && on(walls[lid])) return lid;
     for (std::size_t w = 0; w < walls.size(); ++w)
       if (on(walls[w])) return static_cast<int>(w);
     return -1;
@@ -55,7 +56,7 @@ ParticleSet make_lid_driven_cube(const CavityGeometry& g) {
         const Wall& wall = walls[static_cast<std::size_t>(w)];
         const double inward = wall.at_max ? -1.0 : 1.0;
         (wall.axis == 0 ? p.normal_x : wall.axis == 1 ? p.normal_y : p.normal_z)[static_cast<std::size_t>(a)] = inward;
-        if (w == 5) p.prescribed_u[static_cast<std::size_t>(a)] = g.lid_velocity;
+        if (w == lid) p.prescribed_u[static_cast<std::size_t>(a)] = g.lid_velocity;
         p.ds[static_cast<std::size_t>(a)] = dx * dx;
         p.group[static_cast<std::size_t>(a)] = w;
       }

@@ -23,8 +23,8 @@ NeighbourPairs find_neighbour_pairs(const ParticleSet& particles, const QuarticK
 // and smoothing lengths in cell order, so that a cell's candidates are read
 // in sequence. candidates(a, f) calls f(rx, ry, rz, r2, h_ab, b) for every
 // neighbour b != a of particle a with r_ab < 2.5 h_ab. A 2-D set is a 3-D one
-// with a single layer of cells and rz = 0 (r2 gains + 0, exactly: the 2-D
-// pairs are those of the plane search, bit for bit).
+// with a single layer of cells and rz = 0 (its pairs are those of the plane
+// search, bit for bit).
 class NeighbourSearch::CellList {
  public:
   CellList(const ParticleSet& particles, double h_over_dx)
@@ -99,10 +99,20 @@ class NeighbourSearch::CellList {
 
   // Each candidate is tested without a branch (its slot is written to the
   // next place of a scratch row, which advances only if it is a pair); the
-  // pairs are then visited in cell order.
+  // pairs are then visited in cell order. The search is compiled apart for
+  // 2-D sets, so that their candidates take no z arithmetic.
   template <class Visit>
   void candidates(std::size_t a, Visit&& visit) {
-    const double xa = particles_.x[a], ya = particles_.y[a], za = three_d_ ? particles_.z[a] : 0.0;
+    if (three_d_) candidates_in<true>(a, visit);
+    else candidates_in<false>(a, visit);
+  }
+
+ private:
+  template <bool ThreeD, class Visit>
+  void candidates_in(std::size_t a, Visit& visit) {
+    const double xa = particles_.x[a], ya = particles_.y[a];
+    double za = 0.0;
+    if constexpr (ThreeD) za = particles_.z[a];
     const double ha = smoothing_length(particles_, a, h_over_dx_);
     const auto [cx, cy, cz] = cell_of(a);
     std::size_t cells[27], cell_count = 0, candidates = 0;
@@ -119,8 +129,12 @@ class NeighbourSearch::CellList {
     const auto pair_of = [&](std::size_t k, double& rx, double& ry, double& rz, double& r2, double& hab) {
       rx = particles_.separation_x(xa, sorted_x_[k]);
       ry = ya - sorted_y_[k];
-      rz = three_d_ ? za - sorted_z_[k] : 0.0;
-      r2 = rx * rx + ry * ry + rz * rz;
+      r2 = rx * rx + ry * ry;
+      rz = 0.0;
+      if constexpr (ThreeD) {
+        rz = za - sorted_z_[k];
+        r2 += rz * rz;
+      }
       hab = uniform_ ? uniform_h_ : 0.5 * (ha + sorted_h_[k]);
     };
     std::size_t count = 0;
@@ -139,7 +153,6 @@ class NeighbourSearch::CellList {
     }
   }
 
- private:
   std::array<long, 3> cell_of(std::size_t a) const {
     long cx = static_cast<long>(std::floor((particles_.x[a] - x0_) / cell_x_));
     cx = periodic_ ? ((cx % ncx_) + ncx_) % ncx_ : std::clamp(cx, 0L, ncx_ - 1);
